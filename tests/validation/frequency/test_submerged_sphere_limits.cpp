@@ -5,7 +5,7 @@
 /// rigid-lid (omega -> 0) and phi = 0 (omega -> infinity) free surface act as a wall and as an
 /// anti-wall, A33 = A0 (1 +/- (3/8)(a/h)^3 + O((a/h)^6)), A0 = 2/3 pi rho a^3 (Lamb 1932, §98).
 
-#include "seakeep/frequency/neumann_kelvin_solver.hpp"
+#include "seakeep/frequency/rankine_solver.hpp"
 
 #include "seakeep/core/error.hpp"
 #include "seakeep/freesurface/free_surface_grid.hpp"
@@ -25,7 +25,7 @@ constexpr double radius = 1.0;  // a [m]
 constexpr double depth = 2.0;   // h, centre below z = 0 [m]
 
 struct Case {
-  NeumannKelvinSolver solver;
+  RankineSolver solver;
   double a0;
 };
 
@@ -38,7 +38,7 @@ Case sphere_case(int panels_length, int panels_girth) {
   const freesurface::FreeSurfaceGrid grid(
       wl, {.upstream = 2.0, .downstream = 2.0, .side = 2.0, .panels_per_length = 6.0, .collocation_shift = 0.0});
   const Environment env;
-  return {NeumannKelvinSolver(hull, grid, 0.0, env), 2.0 / 3.0 * std::numbers::pi * env.rho * std::pow(radius, 3)};
+  return {RankineSolver(hull, grid, 0.0, env), 2.0 / 3.0 * std::numbers::pi * env.rho * std::pow(radius, 3)};
 }
 
 TEST(SubmergedSphere, FreeSurfaceLimitsAreTheWallImages) {
@@ -100,7 +100,7 @@ TEST(SubmergedSphere, InfiniteFrequencySpeedTermsAreThoseOfTheDipole) {
                                           {.upstream = 2.0, .downstream = 2.0, .side = 2.0, .panels_per_length = 6.0,
                                            .collocation_shift = 0.0});
   const double speed = 1.0;
-  const NeumannKelvinSolver solver(hull, grid, speed);
+  const RankineSolver solver(hull, grid, speed);
   const auto c = solver.limit(SurfaceCondition::infinite_frequency);
   const double ua33 = speed * c.added_mass(2, 2);
   std::printf("B35 %.2f  B53 %.2f  U A33 %.2f\n", c.damping(2, 4), c.damping(4, 2), ua33);
@@ -109,7 +109,7 @@ TEST(SubmergedSphere, InfiniteFrequencySpeedTermsAreThoseOfTheDipole) {
   EXPECT_NEAR(c.damping(2, 4) / ua33, 1.0, dipole_tol);
   EXPECT_NEAR(c.damping(4, 2) / ua33, 0.0, dipole_tol);
   // Tuck's form of the force, rho int (i omega n_k - m_k) phi_j: B35 = -B53 = U A33 identically.
-  const NeumannKelvinSolver tuck(hull, grid, speed, Environment{}, Vec3::Zero(), ForceForm::tuck);
+  const RankineSolver tuck(hull, grid, speed, Environment{}, Vec3::Zero(), ForceForm::tuck);
   const auto t = tuck.limit(SurfaceCondition::infinite_frequency);
   const double identity_tol = 1e-12;  // the same sums in another order
   EXPECT_NEAR(t.damping(2, 4) / ua33, 1.0, identity_tol);
@@ -120,7 +120,7 @@ TEST(SubmergedSphere, InfiniteFrequencySpeedTermsAreThoseOfTheDipole) {
 TEST(SubmergedSphere, ForwardSpeedRunsStopBelowTheQuarterTau) {
   const Case c = sphere_case(8, 6);
   EXPECT_THROW((void)c.solver.radiation(1.0), InputError) << "zero speed has no radiation condition here";
-  EXPECT_THROW((void)c.solver.limit(SurfaceCondition::neumann_kelvin), InputError);
+  EXPECT_THROW((void)c.solver.limit(SurfaceCondition::linearized), InputError);
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: The seakeep authors
 
-#include "seakeep/frequency/neumann_kelvin_solver.hpp"
+#include "seakeep/frequency/rankine_solver.hpp"
 
 #include "seakeep/core/error.hpp"
 #include "seakeep/hull/wigley.hpp"
@@ -40,9 +40,9 @@ freesurface::FreeSurfaceGrid coarse_grid(const mesh::PanelMesh& hull) {
 // A coarse smoke case (10 x 3 hull panels, 10 panels per length): the Wigley's forward-speed
 // coefficients are not converged here (validation of issue 4 still to come), so only what must
 // hold on any mesh is checked.
-TEST(NeumannKelvinSolver, ForwardSpeedRadiationIsFiniteAndDamped) {
+TEST(RankineSolver, ForwardSpeedRadiationIsFiniteAndDamped) {
   const HullCase s = small_wigley();
-  const NeumannKelvinSolver solver(s.hull, coarse_grid(s.hull), 0.3 * std::sqrt(g * s.length), Environment{});
+  const RankineSolver solver(s.hull, coarse_grid(s.hull), 0.3 * std::sqrt(g * s.length), Environment{});
   const double omega = 3.5 * std::sqrt(g / s.length);  // tau = 1.05
   const auto c = solver.radiation(omega);
   EXPECT_TRUE(c.added_mass.allFinite() && c.damping.allFinite());
@@ -50,9 +50,9 @@ TEST(NeumannKelvinSolver, ForwardSpeedRadiationIsFiniteAndDamped) {
   EXPECT_GT(c.added_mass(2, 2), 0.0);
 }
 
-TEST(NeumannKelvinSolver, SymmetricAndAntisymmetricModesDoNotCouple) {
+TEST(RankineSolver, SymmetricAndAntisymmetricModesDoNotCouple) {
   const HullCase s = small_wigley();
-  const NeumannKelvinSolver solver(s.hull, coarse_grid(s.hull), 0.3 * std::sqrt(g * s.length), Environment{});
+  const RankineSolver solver(s.hull, coarse_grid(s.hull), 0.3 * std::sqrt(g * s.length), Environment{});
   const auto c = solver.radiation(3.5 * std::sqrt(g / s.length));
   for (int k : {0, 2, 4})
     for (int j : {1, 3, 5}) {
@@ -61,17 +61,17 @@ TEST(NeumannKelvinSolver, SymmetricAndAntisymmetricModesDoNotCouple) {
     }
 }
 
-TEST(NeumannKelvinSolver, StopsWhereTheShiftedConditionDoesNotHold) {
+TEST(RankineSolver, StopsWhereTheShiftedConditionDoesNotHold) {
   const HullCase s = small_wigley();
   const double speed = 0.3 * std::sqrt(g * s.length);
-  const NeumannKelvinSolver solver(s.hull, coarse_grid(s.hull), speed, Environment{});
+  const RankineSolver solver(s.hull, coarse_grid(s.hull), speed, Environment{});
   EXPECT_THROW((void)solver.radiation(0.2 * g / speed), InputError);  // tau = 0.2
   EXPECT_THROW((void)solver.limit(SurfaceCondition::rigid_lid), InputError);
   mesh::PanelMesh full = s.hull.expanded();
-  EXPECT_THROW(NeumannKelvinSolver(full, coarse_grid(s.hull), speed), InputError);
+  EXPECT_THROW(RankineSolver(full, coarse_grid(s.hull), speed), InputError);
 }
 
-TEST(NeumannKelvinSolver, InfiniteFrequencyAddedMassIsSymmetricAtSpeed) {
+TEST(RankineSolver, InfiniteFrequencyAddedMassIsSymmetricAtSpeed) {
   // §7: A(omega -> inf) is symmetric at any U (the m_j part falls off as 1/omega^2); with the
   // fore-aft symmetric Wigley about O = midship, A35 = A53 = 0 there. Discretely both hold only
   // to the collocation error (the matrix is not symmetric, and the grid is longer downstream
@@ -80,7 +80,7 @@ TEST(NeumannKelvinSolver, InfiniteFrequencyAddedMassIsSymmetricAtSpeed) {
   const double speed = 0.3 * std::sqrt(g * s.length);
   freesurface::GridOptions opt{.upstream = 0.3, .downstream = 0.5, .side = 0.4, .panels_per_length = 10,
                                .waterline_rows = 1, .collocation_shift = 0.0};
-  const NeumannKelvinSolver solver(s.hull, freesurface::FreeSurfaceGrid(freesurface::waterline_of(s.hull), opt), speed);
+  const RankineSolver solver(s.hull, freesurface::FreeSurfaceGrid(freesurface::waterline_of(s.hull), opt), speed);
   const auto c = solver.limit(SurfaceCondition::infinite_frequency);
   const double scale = c.added_mass.cwiseAbs().maxCoeff();
   const double tol = 1e-3 * scale;
@@ -90,10 +90,10 @@ TEST(NeumannKelvinSolver, InfiniteFrequencyAddedMassIsSymmetricAtSpeed) {
   EXPECT_GT(c.damping.norm(), 0.0) << "B(inf) = -rho int (phi[m] - U phi_x[n]) n is non-zero at speed";
 }
 
-TEST(NeumannKelvinSolver, TableHoldsOneEntryPerFrequencyAndNamesTheFailingOne) {
+TEST(RankineSolver, TableHoldsOneEntryPerFrequencyAndNamesTheFailingOne) {
   const HullCase s = small_wigley();
   const double speed = 0.3 * std::sqrt(g * s.length);
-  const NeumannKelvinSolver solver(s.hull, coarse_grid(s.hull), speed);
+  const RankineSolver solver(s.hull, coarse_grid(s.hull), speed);
   const double w0 = 3.5 * std::sqrt(g / s.length);
   const std::vector<double> omegas{w0, 1.2 * w0};
   const results::RadiationTable t = solver.radiation_table(omegas);
@@ -109,14 +109,14 @@ TEST(NeumannKelvinSolver, TableHoldsOneEntryPerFrequencyAndNamesTheFailingOne) {
   }
 }
 
-TEST(NeumannKelvinSolver, TuckFormMakesTheInfiniteFrequencyDampingAntisymmetric) {
+TEST(RankineSolver, TuckFormMakesTheInfiniteFrequencyDampingAntisymmetric) {
   // ForceForm::tuck: B(inf)_kj = -rho int (n_k phi[m_j] - m_k phi[n_j]) dS. With m5 = U n3 and
   // m3 = 0 this gives B35 = -B53 = U A33 on any mesh.
   const HullCase s = small_wigley();
   const double speed = 0.3 * std::sqrt(g * s.length);
   freesurface::GridOptions opt{.upstream = 0.3, .downstream = 0.5, .side = 0.4, .panels_per_length = 10,
                                .waterline_rows = 1, .collocation_shift = 0.0};
-  const NeumannKelvinSolver solver(s.hull, freesurface::FreeSurfaceGrid(freesurface::waterline_of(s.hull), opt), speed,
+  const RankineSolver solver(s.hull, freesurface::FreeSurfaceGrid(freesurface::waterline_of(s.hull), opt), speed,
                                    Environment{}, Vec3::Zero(), ForceForm::tuck);
   const auto c = solver.limit(SurfaceCondition::infinite_frequency);
   const double ua33 = speed * c.added_mass(2, 2);
@@ -125,9 +125,9 @@ TEST(NeumannKelvinSolver, TuckFormMakesTheInfiniteFrequencyDampingAntisymmetric)
   EXPECT_NEAR(c.damping(4, 2), -ua33, identity_tol);
 }
 
-TEST(NeumannKelvinSolver, LimitsRefuseAShiftedGrid) {
+TEST(RankineSolver, LimitsRefuseAShiftedGrid) {
   const HullCase s = small_wigley();
-  const NeumannKelvinSolver solver(s.hull, coarse_grid(s.hull), 1.0);
+  const RankineSolver solver(s.hull, coarse_grid(s.hull), 1.0);
   EXPECT_THROW((void)solver.limit(SurfaceCondition::infinite_frequency), InputError);
 }
 

@@ -1,0 +1,511 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: The seakeep authors
+
+#include "seakeep/frequency/rankine_solver.hpp"
+
+#include "seakeep/baseflow/double_body_flow.hpp"
+#include "seakeep/baseflow/m_terms.hpp"
+#include "seakeep/core/dense_lu.hpp"
+#include "seakeep/core/error.hpp"
+#include "seakeep/influence/influence_blocks.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ostream>
+
+namespace seakeep::frequency {
+
+namespace {
+
+using Complex = std::complex<double>;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Indices of K2xx, K2xy, K2yy in influence::gradient_components.
+constexpr std::size_t xx = 0, xy = 1, yy = 3;
+
+// Relative tolerance for "the same encounter frequency".
+constexpr double same_frequency = 1e-9;
+
+// [left | right] column concatenation.
+Eigen::MatrixXd columns(const Eigen::MatrixXd& left, const Eigen::MatrixXd& right) {
+  Eigen::MatrixXd m(left.rows(), left.cols() + right.cols());
+  m << left, right;
+  return m;
+}
+
+// Mirror image in y = 0 of a point or vector.
+Vec3 mirrored(const Vec3& v) { return {v.x(), -v.y(), v.z()}; }
+
+// The parity in y of the generalized normals n_k and of m_k, k = 1..6 (§7, mirror y -> -y).
+constexpr std::array<double, 6> y_parity{1.0, -1.0, 1.0, -1.0, 1.0, -1.0};
+
+// The incident wave of §1 (unit amplitude) at one point.
+struct WaveAt {
+  Complex phi;   // phi0
+  Vec3 kappa;    // grad phi0 / phi0 = k0 (-i s cos b, -i s sin b, 1), as (kx, ky, 1) with kx = s k0 cos b
+  double k0 = 0.0;
+};
+
+struct IncidentField {
+  IncidentWave wave;
+  double g;
+  [[nodiscard]] Complex phi(const Vec3& x) const {
+    const double k0 = wave.wave_number;
+    const double s = wave.encounter_sign;
+    const double omega0 = std::sqrt(g * k0);
+    const double phase = -s * k0 * (x.x() * std::cos(wave.heading) + x.y() * std::sin(wave.heading));
+    return Complex(0.0, s * g / omega0) * std::exp(k0 * x.z()) * std::exp(Complex(0.0, phase));
+  }
+  // grad phi0 at x.
+  [[nodiscard]] Eigen::Vector3cd gradient(const Vec3& x) const {
+    const double k0 = wave.wave_number;
+    const double s = wave.encounter_sign;
+    const Complex p = phi(x);
+    return Eigen::Vector3cd(Complex(0.0, -s * k0 * std::cos(wave.heading)) * p,
+                            Complex(0.0, -s * k0 * std::sin(wave.heading)) * p, k0 * p);
+  }
+  // L_omega[phi0] at x on z = 0 with base flow f (compact form of §2.3).
+  [[nodiscard]] Complex surface_operator(const Vec3& x, const freesurface::SurfaceFlow& f, double omega) const {
+    const double k0 = wave.wave_number;
+    const double s = wave.encounter_sign;
+    const double kx = s * k0 * std::cos(wave.heading);
+    const double ky = s * k0 * std::sin(wave.heading);
+    const double w = omega - (f.u * kx + f.v * ky);
+    return phi(x) * (Complex(g * k0 - w * w, 0.0) - Complex(0.0, f.phi_zz * w) -
+                     Complex(0.0, kx * f.dx_w2 + ky * f.dy_w2));
+  }
+};
+
+// The base flow at the mirror image in y = 0 of a point of a port/starboard symmetric flow.
+freesurface::SurfaceFlow mirrored(const freesurface::SurfaceFlow& f) {
+  return {.u = f.u, .v = -f.v, .phi_zz = f.phi_zz, .dx_w2 = f.dx_w2, .dy_w2 = -f.dy_w2};
+}
+
+}  // namespace
+
+std::vector<Vec3> RankineSolver::surface_points(const freesurface::FreeSurfaceGrid& grid) {
+  std::vector<Vec3> points = influence::panel_centroids(grid.mesh());
+  const auto& x = grid.x_nodes();
+  const double ahead = x[x.size() - 1] - x[x.size() - 2];
+  for (std::size_t k = 0; k < grid.n_lines(); ++k)
+    points.push_back(grid.mesh().panel(grid.index(grid.n_streamwise() - 1, k)).centroid() + Vec3(ahead, 0.0, 0.0));
+  return points;
+}
+
+BaseFlowSamples neumann_kelvin_samples(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid,
+                                       double speed, const Vec3& reference_point) {
+  const baseflow::HullFlow h = baseflow::uniform_stream_hull_flow(hull, speed, reference_point);
+  return {.speed = speed,
+          .hull_velocity = h.velocity,
+          .hull_m = h.m,
+          .surface = freesurface::uniform_surface_flow(grid.n_panels() + grid.n_lines(), speed)};
+}
+
+BaseFlowSamples double_body_samples(const baseflow::DoubleBodyFlow& flow, const freesurface::FreeSurfaceGrid& grid,
+                                    double speed, baseflow::MTermMethod method, const Vec3& reference_point) {
+  SEAKEEP_REQUIRE(flow.speed() > 0.0, "the double-body flow to scale must be solved at U > 0, got U = " << flow.speed());
+  SEAKEEP_REQUIRE(speed >= 0.0 && std::isfinite(speed), "speed must be >= 0 m/s, got " << speed);
+  const double r = speed / flow.speed();
+  const baseflow::HullFlow h = baseflow::hull_flow(flow, method, reference_point);
+  BaseFlowSamples out{.speed = speed, .hull_velocity = {}, .hull_m = {}, .surface = {}};
+  for (const auto& w : h.velocity) out.hull_velocity.push_back(r * w);
+  for (const auto& m : h.m) out.hull_m.push_back(r * m);
+  const auto points = RankineSolver::surface_points(grid);
+  for (auto f : freesurface::surface_flow(flow, points)) {
+    f.u *= r;
+    f.v *= r;
+    f.phi_zz *= r;
+    f.dx_w2 *= r * r;
+    f.dy_w2 *= r * r;
+    out.surface.push_back(f);
+  }
+  return out;
+}
+
+RankineSolver::RankineSolver(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid, double speed,
+                             Environment environment, Vec3 reference_point, ForceForm force_form)
+    : RankineSolver(hull, grid, neumann_kelvin_samples(hull, grid, speed, reference_point), environment,
+                    reference_point, force_form) {}
+
+RankineSolver::RankineSolver(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid,
+                             BaseFlowSamples flow, Environment environment, Vec3 reference_point, ForceForm force_form)
+    : n_hull_(hull.n_panels()),
+      n_fs_(grid.n_panels()),
+      collocation_shift_(grid.options().collocation_shift),
+      force_form_(force_form),
+      env_(environment),
+      flow_(std::move(flow)) {
+  SEAKEEP_REQUIRE(hull.has_port_starboard_symmetry(),
+                  "the Rankine solver needs the port half of a symmetric hull, got '" << hull.name() << "'");
+  SEAKEEP_REQUIRE(flow_.speed >= 0.0 && std::isfinite(flow_.speed), "speed must be >= 0 m/s, got " << flow_.speed);
+  SEAKEEP_REQUIRE(env_.rho > 0.0 && env_.g > 0.0, "rho and g must be > 0, got " << env_.rho << ", " << env_.g);
+  SEAKEEP_REQUIRE(flow_.hull_velocity.size() == n_hull_ && flow_.hull_m.size() == n_hull_,
+                  "base flow samples: " << flow_.hull_velocity.size() << " hull velocities and " << flow_.hull_m.size()
+                                        << " m_j rows for " << n_hull_ << " hull panels");
+  SEAKEEP_REQUIRE(flow_.surface.size() == n_fs_ + grid.n_lines(),
+                  "base flow samples: " << flow_.surface.size() << " free-surface points, expected "
+                                        << n_fs_ + grid.n_lines() << " (surface_points of the grid)");
+  const auto t0 = Clock::now();
+  build(hull, grid, reference_point);
+  build_seconds_ = seconds_since(t0);
+}
+
+void RankineSolver::build(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid,
+                          const Vec3& reference_point) {
+  hull_points_ = influence::panel_centroids(hull);
+  hull_normal_vectors_ = influence::panel_normals(hull);
+  surface_points_ = surface_points(grid);
+  row_point_.resize(n_fs_);
+  for (std::size_t p = 0; p < n_fs_; ++p) {
+    if (collocation_shift_ == 0.0) {
+      row_point_[p] = p;
+    } else {
+      const auto up = grid.upstream_neighbour(p);
+      row_point_[p] = up ? *up : n_fs_ + p / grid.n_streamwise();
+    }
+  }
+  for (const auto& f : flow_.surface) lateral_flow_ = lateral_flow_ || f.v != 0.0 || f.dy_w2 != 0.0;
+
+  const auto n = static_cast<Eigen::Index>(n_hull_);
+  normals_.resize(n, 6);
+  m_.resize(n, 6);
+  w_.resize(n, 3);
+  areas_.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto& panel = hull.panel(static_cast<std::size_t>(i));
+    const Vec3& nv = panel.normal();
+    normals_.row(i).head<3>() = nv.transpose();
+    normals_.row(i).tail<3>() = (panel.centroid() - reference_point).cross(nv).transpose();
+    areas_(i) = panel.area();
+    m_.row(i) = flow_.hull_m[static_cast<std::size_t>(i)].transpose();
+    w_.row(i) = flow_.hull_velocity[static_cast<std::size_t>(i)].transpose();
+  }
+
+  const std::array<influence::YReflection, 2> reflections{influence::YReflection::even, influence::YReflection::odd};
+  parity_[0].modes = {0, 2, 4};
+  parity_[1].modes = {1, 3, 5};
+  parity_[1].sign = -1.0;
+  for (std::size_t q = 0; q < 2; ++q) {
+    Parity& p = parity_[q];
+    influence::AssemblyOptions on_hull;
+    on_hull.blocks.normal_velocity = true;
+    on_hull.images.y = reflections[q];
+    on_hull.side = influence::PlaneSide::positive;  // fluid side of the hull panels (§5.1)
+    on_hull.target_normals = hull_normal_vectors_;
+    influence::AssemblyOptions on_fs;
+    on_fs.blocks.gradient = true;
+    on_fs.images.y = reflections[q];
+    on_fs.side = influence::PlaneSide::negative;  // z = 0-: phi_z = -sigma/2 on the own panel
+    {
+      const auto hb = influence::assemble_influence_blocks(hull_points_, hull, on_hull);
+      const auto hf = influence::assemble_influence_blocks(hull_points_, grid.mesh(), on_hull);
+      p.hull_kn = columns(hb.kn, hf.kn);
+      p.hull_k0 = columns(hb.k0, hf.k0);
+      for (std::size_t a = 0; a < 3; ++a) p.hull_k1[a] = columns(hb.k1[a], hf.k1[a]);
+    }
+    const auto fb = influence::assemble_influence_blocks(surface_points_, hull, on_fs);
+    const auto ff = influence::assemble_influence_blocks(surface_points_, grid.mesh(), on_fs);
+    p.fs_k0 = columns(fb.k0, ff.k0);
+    p.fs_k1x = columns(fb.k1[0], ff.k1[0]);
+    p.fs_k1z = columns(fb.k1[2], ff.k1[2]);
+    p.fs_k2xx = columns(fb.k2[xx], ff.k2[xx]);
+    if (lateral_flow_) {
+      p.fs_k1y = columns(fb.k1[1], ff.k1[1]);
+      p.fs_k2xy = columns(fb.k2[xy], ff.k2[xy]);
+      p.fs_k2yy = columns(fb.k2[yy], ff.k2[yy]);
+    }
+  }
+}
+
+RankineSolver::MatrixXc RankineSolver::system(const Parity& p, SurfaceCondition condition, double omega) const {
+  const auto nb = static_cast<Eigen::Index>(n_hull_);
+  const auto nf = static_cast<Eigen::Index>(n_fs_);
+  const Eigen::Index n = nb + nf;
+  MatrixXc a(n, n);
+  a.topRows(nb) = p.hull_kn.cast<Complex>();
+  // Row r of the free surface: sum of coefficient x block row at its collocation point.
+  const Complex i_omega(0.0, omega);
+  for (Eigen::Index r = 0; r < nf; ++r) {
+    const std::size_t pt = row_point_[static_cast<std::size_t>(r)];
+    const auto e = static_cast<Eigen::Index>(pt);
+    const freesurface::SurfaceFlow& f = flow_.surface[pt];
+    auto row = a.row(nb + r);
+    switch (condition) {
+      case SurfaceCondition::rigid_lid: row = p.fs_k1z.row(e).cast<Complex>(); break;
+      case SurfaceCondition::infinite_frequency: row = p.fs_k0.row(e).cast<Complex>(); break;
+      case SurfaceCondition::linearized: {
+        const Complex c0 = -omega * omega - i_omega * f.phi_zz;
+        const Complex cx = (2.0 * i_omega - f.phi_zz) * f.u + f.dx_w2;
+        row = env_.g * p.fs_k1z.row(e).cast<Complex>() + c0 * p.fs_k0.row(e).cast<Complex>() +
+              cx * p.fs_k1x.row(e).cast<Complex>() + Complex(f.u * f.u) * p.fs_k2xx.row(e).cast<Complex>();
+        if (lateral_flow_) {
+          const Complex cy = (2.0 * i_omega - f.phi_zz) * f.v + f.dy_w2;
+          row += cy * p.fs_k1y.row(e).cast<Complex>() + Complex(2.0 * f.u * f.v) * p.fs_k2xy.row(e).cast<Complex>() +
+                 Complex(f.v * f.v) * p.fs_k2yy.row(e).cast<Complex>();
+        }
+        break;
+      }
+    }
+  }
+  return a;
+}
+
+RankineSolver::MatrixXc RankineSolver::hull_integral(const Parity& p, const MatrixXc& f, const MatrixXc& w) const {
+  // The mirrored half doubles the integral for the parity's own modes k and cancels the others
+  // (n_k and m_k have the same parity in y).
+  MatrixXc t(3, f.cols());
+  for (Eigen::Index r = 0; r < 3; ++r) {
+    const Eigen::VectorXcd weight =
+        2.0 * env_.rho * w.col(p.modes[static_cast<std::size_t>(r)]).cwiseProduct(areas_.cast<Complex>());
+    for (Eigen::Index c = 0; c < f.cols(); ++c) t(r, c) = weight.cwiseProduct(f.col(c)).sum();
+  }
+  return t;
+}
+
+RankineSolver::MatrixXc RankineSolver::force(const Parity& p, const MatrixXc& sigma, double omega) const {
+  const Complex i_omega(0.0, omega);
+  const MatrixXc phi = p.hull_k0.cast<Complex>() * sigma;
+  if (force_form_ == ForceForm::tuck)
+    return hull_integral(p, phi, i_omega * normals_.cast<Complex>() - m_.cast<Complex>());
+  MatrixXc pressure = i_omega * phi;  // i omega phi + W . grad phi (over -rho)
+  for (std::size_t a = 0; a < 3; ++a)
+    pressure += w_.col(static_cast<Eigen::Index>(a)).cast<Complex>().asDiagonal() *
+                (p.hull_k1[a].cast<Complex>() * sigma);
+  return hull_integral(p, pressure, normals_.cast<Complex>());
+}
+
+FrequencyResult RankineSolver::solve(double omega, std::span<const IncidentWave> waves, bool with_elevation) const {
+  freesurface::require_supercritical(omega, flow_.speed, env_.g);
+  const double speed = flow_.speed;
+  for (const auto& wave : waves) {
+    const double omega0 = std::sqrt(env_.g * wave.wave_number);
+    const double omega_e = omega0 - speed * wave.wave_number * std::cos(wave.heading);
+    SEAKEEP_REQUIRE(wave.wave_number > 0.0 && (wave.encounter_sign == 1 || wave.encounter_sign == -1) &&
+                        std::abs(wave.encounter_sign * omega_e - omega) <= same_frequency * omega * 10.0,
+                    "incident wave (k0 = " << wave.wave_number << " 1/m, heading " << wave.heading
+                                           << " rad, sign " << wave.encounter_sign << ") meets the ship at "
+                                           << omega_e << " rad/s, not at omega = " << omega << " rad/s");
+  }
+  const auto nb = static_cast<Eigen::Index>(n_hull_);
+  const auto nf = static_cast<Eigen::Index>(n_fs_);
+  const auto nw = static_cast<Eigen::Index>(waves.size());
+  const Complex i_omega(0.0, omega);
+  FrequencyResult out;
+  out.omega = omega;
+  out.excitation.assign(waves.size(), results::Vector6c::Zero());
+  out.froude_krylov.assign(waves.size(), results::Vector6c::Zero());
+  if (with_elevation)
+    out.elevation = Elevations{MatrixXc::Zero(2 * nf, 6), MatrixXc::Zero(2 * nf, nw)};
+
+  // Incident wave on the hull and at the collocation points, at each point and its mirror image.
+  std::vector<IncidentField> fields;
+  for (const auto& wave : waves) fields.push_back({wave, env_.g});
+  MatrixXc dn_port(nb, nw), dn_star(nb, nw), fs_port(nf, nw), fs_star(nf, nw);
+  for (Eigen::Index w = 0; w < nw; ++w) {
+    const IncidentField& field = fields[static_cast<std::size_t>(w)];
+    for (Eigen::Index i = 0; i < nb; ++i) {
+      const Vec3& x = hull_points_[static_cast<std::size_t>(i)];
+      const Vec3& nv = hull_normal_vectors_[static_cast<std::size_t>(i)];
+      dn_port(i, w) = field.gradient(x).dot(nv.cast<Complex>());
+      dn_star(i, w) = field.gradient(mirrored(x)).dot(mirrored(nv).cast<Complex>());
+    }
+    for (Eigen::Index r = 0; r < nf; ++r) {
+      const std::size_t pt = row_point_[static_cast<std::size_t>(r)];
+      const Vec3& x = surface_points_[pt];
+      const auto& f = flow_.surface[pt];
+      fs_port(r, w) = field.surface_operator(x, f, omega);
+      fs_star(r, w) = field.surface_operator(mirrored(x), mirrored(f), omega);
+    }
+    // Froude-Krylov over both halves: rho int (i omega phi0 + W . grad phi0) n_k dS, or Tuck's form.
+    results::Vector6c fk = results::Vector6c::Zero();
+    for (Eigen::Index i = 0; i < nb; ++i) {
+      const Vec3& x = hull_points_[static_cast<std::size_t>(i)];
+      const Vec3 w_port = w_.row(i).transpose();
+      for (int side = 0; side < 2; ++side) {
+        const Vec3 xs = side == 0 ? x : mirrored(x);
+        const Vec3 ws = side == 0 ? w_port : mirrored(w_port);
+        const Complex phi0 = field.phi(xs);
+        const Complex pressure = i_omega * phi0 + field.gradient(xs).dot(ws.cast<Complex>());
+        for (int k = 0; k < 6; ++k) {
+          const double parity = side == 0 ? 1.0 : y_parity[static_cast<std::size_t>(k)];
+          const double nk = parity * normals_(i, k);
+          const double mk = parity * m_(i, k);
+          fk(k) += env_.rho * areas_(i) * (force_form_ == ForceForm::tuck ? (i_omega * nk - mk) * phi0 : pressure * nk);
+        }
+      }
+    }
+    out.froude_krylov[static_cast<std::size_t>(w)] = fk;
+    out.excitation[static_cast<std::size_t>(w)] = fk;
+  }
+
+  for (const Parity& p : parity_) {
+    auto t0 = Clock::now();
+    MatrixXc a = system(p, SurfaceCondition::linearized, omega);
+    MatrixXc b = MatrixXc::Zero(nb + nf, 3 + nw);
+    for (Eigen::Index c = 0; c < 3; ++c) {
+      const auto j = p.modes[static_cast<std::size_t>(c)];
+      b.col(c).head(nb) = i_omega * normals_.col(j).cast<Complex>() + m_.col(j).cast<Complex>();
+    }
+    // The parity's part of the diffraction forcing: -d phi0/dn on the hull, -L[phi0] on z = 0.
+    b.block(0, 3, nb, nw) = -0.5 * (dn_port + p.sign * dn_star);
+    b.block(nb, 3, nf, nw) = -0.5 * (fs_port + p.sign * fs_star);
+    out.timings.assembly += seconds_since(t0);
+    t0 = Clock::now();
+    const DenseLu<Complex> lu(std::move(a));
+    out.timings.factorization += seconds_since(t0);
+    t0 = Clock::now();
+    const MatrixXc sigma = lu.solve(b);
+    out.timings.solves += seconds_since(t0);
+    t0 = Clock::now();
+    const MatrixXc t = force(p, sigma, omega);  // 3 x (3 + nw)
+    for (Eigen::Index r = 0; r < 3; ++r) {
+      const auto k = p.modes[static_cast<std::size_t>(r)];
+      for (Eigen::Index c = 0; c < 3; ++c) {
+        const auto j = p.modes[static_cast<std::size_t>(c)];
+        out.radiation.added_mass(k, j) = t(r, c).real() / (omega * omega);
+        out.radiation.damping(k, j) = -t(r, c).imag() / omega;
+      }
+      for (Eigen::Index w = 0; w < nw; ++w) out.excitation[static_cast<std::size_t>(w)](k) += t(r, 3 + w);
+    }
+    if (with_elevation) {
+      // eta = -(i omega phi + u phi_x + v phi_y) / g at the centroids (the first n_fs surface points).
+      MatrixXc eta = i_omega * (p.fs_k0.topRows(nf).cast<Complex>() * sigma);
+      Eigen::VectorXd u(nf), v(nf);
+      for (Eigen::Index r = 0; r < nf; ++r) {
+        u(r) = flow_.surface[static_cast<std::size_t>(r)].u;
+        v(r) = flow_.surface[static_cast<std::size_t>(r)].v;
+      }
+      eta += u.cast<Complex>().asDiagonal() * (p.fs_k1x.topRows(nf).cast<Complex>() * sigma);
+      if (lateral_flow_) eta += v.cast<Complex>().asDiagonal() * (p.fs_k1y.topRows(nf).cast<Complex>() * sigma);
+      eta *= -1.0 / env_.g;
+      Elevations& e = *out.elevation;
+      for (Eigen::Index c = 0; c < 3; ++c) {
+        const auto j = p.modes[static_cast<std::size_t>(c)];
+        e.radiation.col(j).head(nf) = eta.col(c);
+        e.radiation.col(j).tail(nf) = p.sign * eta.col(c);
+      }
+      for (Eigen::Index w = 0; w < nw; ++w) {
+        e.diffraction.col(w).head(nf) += eta.col(3 + w);
+        e.diffraction.col(w).tail(nf) += p.sign * eta.col(3 + w);
+      }
+    }
+    out.timings.forces += seconds_since(t0);
+  }
+  return out;
+}
+
+results::RadiationCoefficients RankineSolver::radiation(double omega) const { return solve(omega).radiation; }
+
+results::RadiationTable RankineSolver::radiation_table(std::span<const double> omegas) const {
+  results::RadiationTable table;
+  table.speed = flow_.speed;
+  for (const double omega : omegas) {
+    try {
+      const auto c = radiation(omega);
+      table.omega.push_back(omega);
+      table.added_mass.push_back(c.added_mass);
+      table.damping.push_back(c.damping);
+    } catch (...) {
+      std::throw_with_nested(Error("Rankine radiation, omega = " + std::to_string(omega) + " rad/s"));
+    }
+  }
+  results::validate(table);
+  return table;
+}
+
+results::RadiationCoefficients RankineSolver::limit(SurfaceCondition condition) const {
+  SEAKEEP_REQUIRE(condition != SurfaceCondition::linearized, "limit() takes rigid_lid or infinite_frequency");
+  SEAKEEP_REQUIRE(condition != SurfaceCondition::rigid_lid || flow_.speed == 0.0,
+                  "the rigid-lid limit holds at zero speed only, got U = " << flow_.speed << " m/s");
+  SEAKEEP_REQUIRE(collocation_shift_ == 0.0, "the free-surface limits need a grid collocated at its centroids "
+                                             "(collocation_shift = 0), got a shift of "
+                                                 << collocation_shift_ << " panels");
+  const auto nb = static_cast<Eigen::Index>(n_hull_);
+  const auto nf = static_cast<Eigen::Index>(n_fs_);
+  results::RadiationCoefficients out;
+  for (const Parity& p : parity_) {
+    const DenseLu<Complex> lu(system(p, condition, 0.0));
+    MatrixXc rhs = MatrixXc::Zero(nb + nf, 6);
+    for (Eigen::Index c = 0; c < 3; ++c) {
+      const auto j = p.modes[static_cast<std::size_t>(c)];
+      rhs.col(c).head(nb) = normals_.col(j).cast<Complex>();
+      rhs.col(3 + c).head(nb) = m_.col(j).cast<Complex>();
+    }
+    const MatrixXc s = lu.solve(rhs);
+    const MatrixXc s_n = s.leftCols(3);
+    const MatrixXc s_m = s.rightCols(3);
+    const MatrixXc n = normals_.cast<Complex>();
+    const MatrixXc phi_n = p.hull_k0.cast<Complex>() * s_n;
+    const MatrixXc phi_m = p.hull_k0.cast<Complex>() * s_m;
+    const MatrixXc a = -hull_integral(p, phi_n, n);
+    MatrixXc b;
+    if (force_form_ == ForceForm::pressure) {
+      MatrixXc f = phi_m;
+      for (std::size_t c = 0; c < 3; ++c)
+        f += w_.col(static_cast<Eigen::Index>(c)).cast<Complex>().asDiagonal() * (p.hull_k1[c].cast<Complex>() * s_n);
+      b = -hull_integral(p, f, n);
+    } else {
+      b = hull_integral(p, phi_n, m_.cast<Complex>()) - hull_integral(p, phi_m, n);
+    }
+    for (Eigen::Index r = 0; r < 3; ++r)
+      for (Eigen::Index c = 0; c < 3; ++c) {
+        const auto k = p.modes[static_cast<std::size_t>(r)];
+        const auto j = p.modes[static_cast<std::size_t>(c)];
+        out.added_mass(k, j) = a(r, c).real();
+        out.damping(k, j) = b(r, c).real();
+      }
+  }
+  return out;
+}
+
+WaveResults wave_results(const RankineSolver& solver, const results::WaveGrid& grid, std::ostream* progress) {
+  results::validate(grid);
+  std::vector<double> omegas;
+  for (std::size_t h = 0; h < grid.n_headings(); ++h)
+    for (std::size_t f = 0; f < grid.n_frequencies(); ++f) omegas.push_back(grid.omega(h, f));
+  std::sort(omegas.begin(), omegas.end());
+  std::vector<double> distinct;
+  for (const double w : omegas)
+    if (distinct.empty() || w > distinct.back() * (1.0 + same_frequency)) distinct.push_back(w);
+  WaveResults out;
+  out.radiation.speed = grid.speed;
+  out.excitation.grid = grid;
+  out.excitation.force.assign(grid.size(), results::Vector6c::Zero());
+  for (std::size_t n = 0; n < distinct.size(); ++n) {
+    const auto t0 = Clock::now();
+    std::vector<IncidentWave> waves;
+    std::vector<std::size_t> slots;
+    for (std::size_t h = 0; h < grid.n_headings(); ++h)
+      for (std::size_t f = 0; f < grid.n_frequencies(); ++f)
+        if (std::abs(grid.omega(h, f) - distinct[n]) <= same_frequency * distinct[n] * 2.0) {
+          waves.push_back({grid.headings[h], grid.wave_number(f), grid.encounter_sign(h, f)});
+          slots.push_back(grid.index(h, f));
+        }
+    FrequencyResult r;
+    try {
+      r = solver.solve(distinct[n], waves);
+    } catch (...) {
+      std::throw_with_nested(Error("Rankine solver at encounter frequency " + std::to_string(distinct[n]) + " rad/s"));
+    }
+    out.radiation.omega.push_back(distinct[n]);
+    out.radiation.added_mass.push_back(r.radiation.added_mass);
+    out.radiation.damping.push_back(r.radiation.damping);
+    for (std::size_t w = 0; w < waves.size(); ++w) out.excitation.force[slots[w]] = r.excitation[w];
+    out.timings.assembly += r.timings.assembly;
+    out.timings.factorization += r.timings.factorization;
+    out.timings.solves += r.timings.solves;
+    out.timings.forces += r.timings.forces;
+    if (progress)
+      *progress << "seakeep: rankine: frequency " << n + 1 << "/" << distinct.size() << ", omega = " << distinct[n]
+                << " rad/s (tau = " << distinct[n] * grid.speed / grid.g << "), " << waves.size() << " wave"
+                << (waves.size() == 1 ? "" : "s") << ", " << seconds_since(t0) << " s\n";
+  }
+  results::validate(out.radiation);
+  results::validate(out.excitation);
+  return out;
+}
+
+}  // namespace seakeep::frequency

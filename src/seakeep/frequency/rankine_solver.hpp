@@ -1,0 +1,231 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: The seakeep authors
+
+/// @file
+/// Frequency-domain forward-speed Rankine panel solver (issue 4; equation sheet §2.2-§2.4, §3,
+/// §4.2, §5), for the Neumann-Kelvin and the double-body linearization. Constant sources on the
+/// port half of the hull (centroid collocation, as the thesis) and on the free-surface grid
+/// (collocation shifted one panel upstream, §5.3). Per parity, the columns are [hull panels,
+/// free-surface panels] with y-even images (surge, heave, pitch) or y-odd images (sway, roll,
+/// yaw); the rows are
+///   hull row i : n_i . K1 sigma = i omega n_j + m_j (j = 1..6)  |  -d phi0/dn (diffraction)
+///   FS row i   : [g K1z + c0 K0 + cx K1x + cy K1y + u^2 K2xx + 2uv K2xy + v^2 K2yy] sigma
+///                = 0 (radiation)  |  -L_omega[phi0](P0) (diffraction, sign of erratum E1)
+///   c0 = -omega^2 - i omega Phi_zz,  cx = (2 i omega - Phi_zz) u + d_x W^2,  cy = (2 i omega - Phi_zz) v + d_y W^2,
+/// everything at the collocation points P0 (the -1/2 sigma jump of phi_z comes with
+/// PlaneSide::negative). The K blocks depend on geometry only: they are built once, in the
+/// constructor, and every frequency and heading reuses them; one complex LU per parity and
+/// frequency serves the three radiation modes and the parity's part of every incident wave
+/// (the incident wave split into its y-even and y-odd parts).
+///
+/// Forces (§4.2): T_kj = rho int (i omega phi_j + W . grad phi_j) n_k dS = omega^2 A_kj - i omega B_kj
+/// and X_k = rho int [i omega (phi0 + phi7) + W . grad (phi0 + phi7)] n_k dS, one point per panel,
+/// the fluid-side gradient; or Tuck's form (ForceForm::tuck). Wave elevation (§2.4)
+/// eta = -(i omega phi + W . grad phi) / g at the free-surface panel centroids.
+///
+/// Frame: ship frame (x to the bow, y to port, z up), moments about reference_point (on z = 0),
+/// time factor e^{+i omega t}. Units: SI.
+
+#pragma once
+
+#include "seakeep/core/environment.hpp"
+#include "seakeep/freesurface/free_surface_flow.hpp"
+#include "seakeep/freesurface/free_surface_grid.hpp"
+#include "seakeep/mesh/panel_mesh.hpp"
+#include "seakeep/results/excitation_table.hpp"
+#include "seakeep/results/radiation_table.hpp"
+#include "seakeep/results/types.hpp"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <complex>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace seakeep::baseflow {
+class DoubleBodyFlow;
+enum class MTermMethod;
+}  // namespace seakeep::baseflow
+
+namespace seakeep::frequency {
+
+using Vec3 = Eigen::Vector3d;
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+/// The free-surface condition imposed on the free-surface rows.
+enum class SurfaceCondition {
+  linearized,          ///< L_omega[phi] = 0 of §2.2 (needs tau > 1/4)
+  rigid_lid,           ///< phi_z = 0: the omega -> 0 limit at U = 0
+  infinite_frequency,  ///< phi = 0: the omega -> infinity limit at any U
+};
+
+/// How T_kj and X_k are integrated over the hull.
+enum class ForceForm {
+  /// The linearized pressure of §4.2, rho int (i omega phi + W . grad phi) n_k dS, with the
+  /// fluid-side gradient of the panels (the thesis's way).
+  pressure,
+  /// Tuck's form rho int (i omega n_k - m_k) phi dS: needs phi only. It equals the pressure form
+  /// when Tuck's theorem holds without its waterline integral, which a surface-piercing hull
+  /// violates. With it, the Timman-Newman relations of §7 hold for Neumann-Kelvin; with the
+  /// pressure form they do not (a submerged sphere: B35 = U A33, B53 = 0; SOURCE.md).
+  tuck,
+};
+
+/// The base flow where the solver needs it: on the hull (collocation points = panel centroids,
+/// stored port half) and on z = 0 at the free-surface evaluation points
+/// (RankineSolver::surface_points(grid): the panel centroids, then one point ahead of each
+/// streamwise grid line).
+struct BaseFlowSamples {
+  double speed = 0.0;                          ///< U [m/s] >= 0
+  std::vector<Vec3> hull_velocity;             ///< W at the hull centroids [m/s]
+  std::vector<Vector6d> hull_m;                ///< m_1..m_6 at the hull centroids (§3)
+  std::vector<freesurface::SurfaceFlow> surface;  ///< at surface_points(grid)
+};
+
+/// The uniform stream -U x-hat (Neumann-Kelvin): m5 = U n3, m6 = -U n2.
+[[nodiscard]] BaseFlowSamples neumann_kelvin_samples(const mesh::PanelMesh& hull,
+                                                     const freesurface::FreeSurfaceGrid& grid, double speed,
+                                                     const Vec3& reference_point = Vec3::Zero());
+
+/// The double-body flow `flow` (solved at its own speed) scaled to speed U: W, H, m_j and Phi_zz
+/// are linear in U, d(W^2) quadratic. m_j by `method` (baseflow/m_terms.hpp).
+[[nodiscard]] BaseFlowSamples double_body_samples(const baseflow::DoubleBodyFlow& flow,
+                                                  const freesurface::FreeSurfaceGrid& grid, double speed,
+                                                  baseflow::MTermMethod method,
+                                                  const Vec3& reference_point = Vec3::Zero());
+
+/// A deep-water incident wave (equation sheet §1) of unit amplitude: heading beta [rad]
+/// (180 deg = head seas), wave number k0 = omega0^2/g [1/m] and the sign s of omega_e.
+struct IncidentWave {
+  double heading = 0.0;
+  double wave_number = 0.0;
+  int encounter_sign = 1;
+};
+
+/// Wave elevation per unit motion (radiation) or per unit wave amplitude (the scattered wave
+/// phi7 of diffraction; add eta0 for the total), at the centroids of the whole free-surface grid:
+/// rows 0..n-1 the stored (port) panels, rows n..2n-1 their mirror images (PanelMesh::expanded()).
+struct Elevations {
+  Eigen::MatrixXcd radiation;    ///< 2 n_fs x 6 [m/m, m/rad]
+  Eigen::MatrixXcd diffraction;  ///< 2 n_fs x n_waves [m/m]
+};
+
+/// Wall-clock seconds of the phases of one frequency.
+struct PhaseTimings {
+  double assembly = 0.0;
+  double factorization = 0.0;
+  double solves = 0.0;
+  double forces = 0.0;
+};
+
+/// Everything one encounter frequency gives.
+struct FrequencyResult {
+  double omega = 0.0;                       ///< encounter frequency [rad/s]
+  results::RadiationCoefficients radiation;  ///< A, B (6 x 6)
+  std::vector<results::Vector6c> excitation;     ///< X = FK + diffraction per wave [N/m, N m/m]
+  std::vector<results::Vector6c> froude_krylov;  ///< the incident-wave part of X
+  std::optional<Elevations> elevation;       ///< when asked for
+  PhaseTimings timings;
+};
+
+class RankineSolver {
+ public:
+  /// Builds the influence blocks of `hull` (port half, Symmetry::port_starboard, panels below
+  /// z = 0) and `grid` (which must lie outside the hull's waterline) with the base flow `flow`
+  /// (sampled on this hull and grid). Cost: (n_hull + n_fs)^2 panel evaluations per parity, K2
+  /// for the free-surface rows.
+  /// @throws InputError for a hull without port/starboard symmetry, a negative speed, or
+  ///         samples whose sizes do not match the hull and grid.
+  RankineSolver(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid, BaseFlowSamples flow,
+                Environment environment = {}, Vec3 reference_point = Vec3::Zero(),
+                ForceForm force_form = ForceForm::pressure);
+
+  /// The Neumann-Kelvin solver at speed U [m/s] >= 0.
+  RankineSolver(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid, double speed,
+                Environment environment = {}, Vec3 reference_point = Vec3::Zero(),
+                ForceForm force_form = ForceForm::pressure);
+
+  /// Radiation and diffraction at encounter frequency omega [rad/s], one LU per parity.
+  /// Each wave must have this encounter frequency: |omega0 - U k0 cos beta| = omega within 1e-9.
+  /// @throws InputError unless U > 0 and tau = omega U / g > 1/4 + tau_margin (freesurface), or
+  ///         for a wave of another encounter frequency.
+  [[nodiscard]] FrequencyResult solve(double omega, std::span<const IncidentWave> waves = {},
+                                      bool with_elevation = false) const;
+
+  /// A and B at encounter frequency omega (solve() without waves).
+  [[nodiscard]] results::RadiationCoefficients radiation(double omega) const;
+
+  /// radiation() at each frequency (strictly increasing), as the hand-off table; prints nothing.
+  [[nodiscard]] results::RadiationTable radiation_table(std::span<const double> omegas) const;
+
+  /// The frequency limits, from sigma = i omega s_n + s_m (s_n, s_m real, for the RHS n_j and
+  /// m_j): A = -rho int phi[s_n] n_k dS and B = -rho int (phi[s_m] + W . grad phi[s_n]) n_k dS
+  /// (ForceForm::tuck: B = -rho int (n_k phi[s_m] - m_k phi[s_n]) dS), the limits of A and B as
+  /// omega -> 0 (rigid_lid, U = 0 only, where B = 0) or omega -> infinity (infinite_frequency:
+  /// B(inf) is non-zero at forward speed). These problems have no radiation condition: the grid
+  /// must collocate at its own centroids (collocation_shift = 0).
+  /// @throws InputError for rigid_lid at U > 0, for linearized (use radiation()), or for a
+  ///         grid built with collocation_shift != 0.
+  [[nodiscard]] results::RadiationCoefficients limit(SurfaceCondition condition) const;
+
+  /// The free-surface evaluation points of `grid` [m]: its panel centroids (panel order), then
+  /// the point one own streamwise panel length ahead of the most upstream panel of each line.
+  [[nodiscard]] static std::vector<Vec3> surface_points(const freesurface::FreeSurfaceGrid& grid);
+
+  [[nodiscard]] std::size_t n_unknowns() const { return n_hull_ + n_fs_; }
+  [[nodiscard]] std::size_t n_hull() const { return n_hull_; }
+  [[nodiscard]] std::size_t n_free_surface() const { return n_fs_; }
+  [[nodiscard]] double speed() const { return flow_.speed; }
+  /// Wall-clock seconds spent building the influence blocks (constructor).
+  [[nodiscard]] double build_seconds() const { return build_seconds_; }
+
+ private:
+  using Complex = std::complex<double>;
+  using MatrixXc = Eigen::MatrixXcd;
+  struct Parity {
+    std::array<int, 3> modes;   // 0-based modes solved with these images
+    double sign = 1.0;          // +1 y-even, -1 y-odd
+    Eigen::MatrixXd hull_kn;    // n_hull x N: rows of the body condition
+    Eigen::MatrixXd hull_k0;    // n_hull x N: potential on the hull (force)
+    std::array<Eigen::MatrixXd, 3> hull_k1;  // n_hull x N: fluid-side grad phi on the hull (force)
+    // At surface_points (n_fs + n_lines rows): K0, K1x, K1y, K1z, K2xx, K2xy, K2yy; the
+    // y-derivative blocks stay empty for Neumann-Kelvin, where v = 0.
+    Eigen::MatrixXd fs_k0, fs_k1x, fs_k1y, fs_k1z, fs_k2xx, fs_k2xy, fs_k2yy;
+  };
+  void build(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid, const Vec3& reference_point);
+  [[nodiscard]] MatrixXc system(const Parity& p, SurfaceCondition condition, double omega) const;
+  [[nodiscard]] MatrixXc hull_integral(const Parity& p, const MatrixXc& f, const MatrixXc& w) const;
+  // rho int (i omega phi + W . grad phi) n_k dS (or Tuck's form) for the parity's modes, per column of sigma.
+  [[nodiscard]] MatrixXc force(const Parity& p, const MatrixXc& sigma, double omega) const;
+
+  std::size_t n_hull_ = 0;
+  std::size_t n_fs_ = 0;
+  std::vector<std::size_t> row_point_;  // FS row r -> index into surface_points
+  double collocation_shift_ = 0.0;
+  bool lateral_flow_ = false;           // v != 0 somewhere on z = 0 (double body)
+  ForceForm force_form_ = ForceForm::pressure;
+  Environment env_;
+  BaseFlowSamples flow_;
+  std::vector<Vec3> hull_points_, hull_normal_vectors_, surface_points_;
+  Eigen::MatrixXd normals_;  // n_hull x 6 generalized normals n_j
+  Eigen::MatrixXd m_;        // n_hull x 6 m_j terms
+  Eigen::MatrixXd w_;        // n_hull x 3 base flow W
+  Eigen::VectorXd areas_;    // n_hull panel areas
+  std::array<Parity, 2> parity_;
+  double build_seconds_ = 0.0;
+};
+
+/// Radiation at the encounter frequencies of `grid` and the exciting forces of all its waves:
+/// one solve() per distinct encounter frequency (equal within 1e-9 relative), all headings
+/// with that frequency sharing the factorization. `progress` (if set) gets one line per frequency.
+struct WaveResults {
+  results::RadiationTable radiation;    ///< at the distinct encounter frequencies
+  results::ExcitationTable excitation;  ///< on `grid`
+  PhaseTimings timings;                 ///< summed over the frequencies
+};
+[[nodiscard]] WaveResults wave_results(const RankineSolver& solver, const results::WaveGrid& grid,
+                                       std::ostream* progress = nullptr);
+
+}  // namespace seakeep::frequency
