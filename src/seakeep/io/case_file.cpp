@@ -266,7 +266,15 @@ Case parse_case(std::string_view text, const std::string& name, const std::files
   fs.upstream = r.number_or("free_surface", "upstream", fs.upstream);
   fs.downstream = r.number_or("free_surface", "downstream", fs.downstream);
   fs.side = r.number_or("free_surface", "side", fs.side);
+  fs.waterline_rows = r.integer("free_surface", "waterline_rows").value_or(fs.waterline_rows);
   fs.collocation_shift = r.number_or("free_surface", "collocation_shift", fs.collocation_shift);
+  // A fraction of a panel leaves an O(1) error in phi_xx that refinement does not remove (§5.3).
+  if (fs.collocation_shift != 0.0 && fs.collocation_shift != 1.0)
+    r.fail(r.where("free_surface", "collocation_shift"),
+           "free_surface.collocation_shift must be 0 or 1 panel length, got " + format_double(fs.collocation_shift) +
+               " (a fractional shift leaves an error in phi_xx that mesh refinement does not remove)");
+  fs.min_panels_per_wavelength = r.number_or("free_surface", "min_panels_per_wavelength", fs.min_panels_per_wavelength);
+  fs.wave_pattern_omega_nd = r.list("free_surface", "wave_pattern_omega_nd");
 
   RunInput& run = c.run;
   run.method = r.string("run", "method").value_or(run.method);

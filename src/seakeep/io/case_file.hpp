@@ -37,12 +37,16 @@ struct MassInput {
   std::optional<Eigen::Vector3d> radii_of_gyration; ///< [m]
 };
 
+/// [free_surface]: the Rankine solver's grid (defaults: freesurface::GridOptions).
 struct FreeSurfaceInput {
   double panels_per_length = 30.0;
-  double upstream = 0.8;    ///< [ship lengths]
-  double downstream = 1.4;  ///< [ship lengths]
-  double side = 1.6;        ///< [ship lengths]
-  double collocation_shift = 1.0;  ///< [panel lengths]
+  double upstream = 0.4;    ///< [ship lengths]
+  double downstream = 0.8;  ///< [ship lengths]
+  double side = 1.0;        ///< [ship lengths]
+  int waterline_rows = 4;
+  double collocation_shift = 1.0;  ///< [panel lengths], 0 or 1
+  double min_panels_per_wavelength = 8.0;
+  std::vector<double> wave_pattern_omega_nd;  ///< [-]
 };
 
 struct RunInput {

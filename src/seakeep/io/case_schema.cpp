@@ -49,12 +49,22 @@ const std::vector<KeySpec>& keys() {
       {"mass", "radii_of_gyration", K::vector3, B::non_negative, "",
        "[kxx, kyy, kzz] about the CG [m]; default [0.35 B, 0.25 L, 0.25 L]"},
 
-      {"free_surface", "panels_per_length", K::number, B::positive, "30.0", "free-surface panels per ship length"},
-      {"free_surface", "upstream", K::number, B::non_negative, "0.8", "grid extent ahead of the bow [ship lengths]"},
-      {"free_surface", "downstream", K::number, B::non_negative, "1.4", "grid extent behind the stern [ship lengths]"},
-      {"free_surface", "side", K::number, B::positive, "1.6", "grid half-width from the centreplane [ship lengths]"},
+      // Defaults: freesurface::GridOptions, the thesis's smallest converged grid (its extent
+      // study found the effect of the extents minimal); tests/unit/io checks they agree.
+      {"free_surface", "panels_per_length", K::number, B::at_least_one, "30.0",
+       "free-surface panels per ship length (streamwise; run.method = \"rankine\")"},
+      {"free_surface", "upstream", K::number, B::non_negative, "0.4", "grid extent ahead of the bow [ship lengths]"},
+      {"free_surface", "downstream", K::number, B::non_negative, "0.8", "grid extent behind the stern [ship lengths]"},
+      {"free_surface", "side", K::number, B::positive, "1.0", "grid half-width from the centreplane [ship lengths]"},
+      {"free_surface", "waterline_rows", K::integer, B::at_least_one, "4",
+       "grid lines that follow the waterline before the straight ones"},
       {"free_surface", "collocation_shift", K::number, B::non_negative, "1.0",
-       "upstream shift of free-surface collocation points [panel lengths]; 1 is the recommended value"},
+       "upstream shift of free-surface collocation points [panel lengths]: 1 (the radiation condition) or 0"},
+      {"free_surface", "min_panels_per_wavelength", K::number, B::positive, "8.0",
+       "resolution check: warn when the shortest generated wave has fewer panels than this"},
+      {"free_surface", "wave_pattern_omega_nd", K::number_list, B::positive, "",
+       "encounter frequencies omega sqrt(L/g) at which the wave elevation on the free-surface grid is written "
+       "(freesurface_Fr*_w*.vtp, wave_pattern_Fr*_w*.csv); none by default"},
 
       {"run", "method", K::string, B::any, "\"rankine\"", "solver", {"rankine", "strip", "time-domain"}},
       {"run", "linearization", K::string, B::any, "\"double-body\"", "base flow", {"double-body", "neumann-kelvin"}},

@@ -4,6 +4,7 @@
 #include "seakeep/io/case_file.hpp"
 
 #include "seakeep/core/error.hpp"
+#include "seakeep/freesurface/free_surface_grid.hpp"
 #include "seakeep/io/case_schema.hpp"
 
 #include <gtest/gtest.h>
@@ -24,6 +25,35 @@ std::string error_of(const std::string& text) {
     return e.what();
   }
   return "";
+}
+
+TEST(CaseFile, FreeSurfaceDefaultsAreTheGridDefaultsInTheSchemaAndTheParsedCase) {
+  const Case c = parse("[hull]\nkind = \"wigley\"\n");
+  const freesurface::GridOptions grid;
+  const FreeSurfaceInput& fs = c.free_surface;
+  EXPECT_EQ(fs.upstream, grid.upstream);
+  EXPECT_EQ(fs.downstream, grid.downstream);
+  EXPECT_EQ(fs.side, grid.side);
+  EXPECT_EQ(fs.panels_per_length, grid.panels_per_length);
+  EXPECT_EQ(fs.waterline_rows, grid.waterline_rows);
+  EXPECT_EQ(fs.collocation_shift, grid.collocation_shift);
+  EXPECT_EQ(fs.min_panels_per_wavelength, freesurface::default_min_panels_per_wavelength);
+  EXPECT_TRUE(fs.wave_pattern_omega_nd.empty());
+  // The schema's default text (run.json "inputs", --help) says the same.
+  const toml::table& resolved = *c.resolved["free_surface"].as_table();
+  EXPECT_EQ(resolved["upstream"].value<double>(), grid.upstream);
+  EXPECT_EQ(resolved["downstream"].value<double>(), grid.downstream);
+  EXPECT_EQ(resolved["side"].value<double>(), grid.side);
+  EXPECT_EQ(resolved["panels_per_length"].value<double>(), grid.panels_per_length);
+  EXPECT_EQ(resolved["waterline_rows"].value<int64_t>(), grid.waterline_rows);
+  EXPECT_EQ(resolved["collocation_shift"].value<double>(), grid.collocation_shift);
+  EXPECT_EQ(resolved["min_panels_per_wavelength"].value<double>(), freesurface::default_min_panels_per_wavelength);
+}
+
+TEST(CaseFile, FractionalCollocationShiftIsAnErrorNamingTheKeyAndLine) {
+  const std::string e = error_of("[hull]\nkind = \"wigley\"\n[free_surface]\ncollocation_shift = 0.5\n");
+  EXPECT_NE(e.find("case.toml:4: free_surface.collocation_shift must be 0 or 1"), std::string::npos) << e;
+  EXPECT_NE(e.find("got 0.5"), std::string::npos) << e;
 }
 
 TEST(CaseFile, MinimalWigleyCaseGetsTheDocumentedDefaults) {
