@@ -11,9 +11,12 @@ Reads from DIR (columns: ARCHITECTURE.md; lines starting with '#' are comments):
   motions.csv     same columns as excitation.csv (RAOs per unit wave amplitude)
   statistics.csv  froude,speed,heading_deg,spectrum,hs,tp,response,m0,m2,m4,significant_amplitude,mean_period
   response_spectra.csv (optional) froude,speed,heading_deg,response,omega,spectral_density
+  wave_pattern_Fr<F>_w<W>.csv (optional) problem,panel,x,y,re,im: the free-surface elevation of the
+                  Rankine solver at Froude number F and ω√(L/g) = W; waterline.csv x,y: the hull outline
   run.json        inputs (rho, g), derived (reference_length L, volume ∇), warnings, notes
 and writes into OUT (default DIR): added_mass.png, damping.png, excitation.png, motions.png,
-response_spectra.png (each only when its data is there) and report.html.
+response_spectra.png, wave_pattern_Fr<F>_w<W>_<problem>.png (one plan view of Re η per problem)
+(each only when its data is there) and report.html.
 
 Nondimensional forms (docs/conventions.md; the thesis and Journée), with Δ = ρ∇:
   ω' = ω√(L/g);  A_ij / (Δ L^r),  B_ij / (Δ L^r) √(L/g),  r = rotational indices among i, j;
@@ -213,6 +216,74 @@ def plot_spectra(rows, out_dir):
     return [path]
 
 
+def hull_outline(waterline):
+    """Closed plan-view outline (x, y lists) of the hull from its port waterline rows."""
+    pts = sorted((r["x"], r["y"]) for r in waterline)
+    xs = [p[0] for p in pts] + [p[0] for p in reversed(pts)]
+    ys = [p[1] for p in pts] + [-p[1] for p in reversed(pts)]
+    return xs, ys
+
+
+def inside_hull(x, y, waterline):
+    """Whether the point (x, y) lies inside the waterline (numpy arrays in, boolean array out)."""
+    import numpy as np
+
+    pts = sorted((r["x"], r["y"]) for r in waterline)
+    wx = np.array([p[0] for p in pts])
+    wy = np.array([p[1] for p in pts])
+    half_breadth = np.interp(x, wx, wy, left=-1.0, right=-1.0)
+    return np.abs(y) < half_breadth
+
+
+def plot_wave_patterns(directory, scales, out_dir):
+    """One plan view of Re η (the elevation at t = 0) per problem of each wave_pattern_*.csv."""
+    import re
+
+    import matplotlib.pyplot as plt
+    import matplotlib.tri as mtri
+    import numpy as np
+
+    waterline = read_csv(os.path.join(directory, "waterline.csv")) or []
+    length = scales.length or 1.0
+    unit = "L" if scales.length else "m"
+    written = []
+    for name in sorted(os.listdir(directory)):
+        match = re.fullmatch(r"wave_pattern_Fr([0-9.]+)_w([0-9.]+)\.csv", name)
+        if not match:
+            continue
+        rows = read_csv(os.path.join(directory, name)) or []
+        problems = list(dict.fromkeys(r["problem"] for r in rows))
+        for problem in problems:
+            mine = [r for r in rows if r["problem"] == problem]
+            x = np.array([r["x"] for r in mine])
+            y = np.array([r["y"] for r in mine])
+            value = np.array([r["re"] for r in mine])
+            tri = mtri.Triangulation(x / length, y / length)
+            if waterline:
+                # Delaunay triangles that bridge the hull are not water: leave them out.
+                cx = x[tri.triangles].mean(axis=1)
+                cy = y[tri.triangles].mean(axis=1)
+                tri.set_mask(inside_hull(cx, cy, waterline))
+            limit = float(np.max(np.abs(value))) or 1.0
+            fig, ax = plt.subplots(figsize=(8.0, 6.0))
+            shade = ax.tripcolor(tri, value, shading="gouraud", cmap="RdBu_r", vmin=-limit, vmax=limit)
+            if waterline:
+                hx, hy = hull_outline(waterline)
+                ax.fill(np.array(hx) / length, np.array(hy) / length, color="0.6", edgecolor="k", linewidth=0.8)
+            per = "per unit incident amplitude, scattered wave" if problem.startswith("diffraction") else (
+                "per unit motion [m/rad]" if problem in ("roll", "pitch", "yaw") else "per unit motion [m/m]")
+            fig.colorbar(shade, ax=ax, label=f"Re η ({per})")
+            ax.set_aspect("equal")
+            ax.set_xlabel(f"x / {unit}")
+            ax.set_ylabel(f"y / {unit}")
+            ax.set_title(f"wave elevation, {problem}: Fr {float(match.group(1)):g}, ω√(L/g) = {float(match.group(2)):g}\n"
+                         "bow to the right (x toward the bow, ship moving to +x)")
+            path = os.path.join(out_dir, f"{name[:-4]}_{problem}.png")
+            save(fig, path)
+            written.append(path)
+    return written
+
+
 def flatten(prefix, value, out):
     if isinstance(value, dict):
         for k in sorted(value):
@@ -330,9 +401,11 @@ def main(argv=None):
     spectra = read_csv(os.path.join(directory, "response_spectra.csv"))
     if spectra:
         images += plot_spectra(spectra, out_dir)
+    images += plot_wave_patterns(directory, scales, out_dir)
     statistics = read_csv(os.path.join(directory, "statistics.csv")) or []
     if not images:
-        notes.append("no radiation.csv, excitation.csv, motions.csv or response_spectra.csv: nothing to plot")
+        notes.append("no radiation.csv, excitation.csv, motions.csv, response_spectra.csv or wave_pattern_*.csv: "
+                     "nothing to plot")
     report = write_report(out_dir, run, images, statistics, notes)
     for path in images + [report]:
         print(f"seakeep plot: wrote {path}")

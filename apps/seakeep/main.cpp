@@ -125,11 +125,14 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "number of threads (default: all cores)")->check(CLI::NonNegativeNumber);
 
   std::string case_file, output_dir = "out";
-  auto* run = app.add_subcommand("run", "run a case: mesh, hydrostatics, restoring (and solvers as they land)");
+  auto* run = app.add_subcommand("run", "run a case: mesh, hydrostatics, restoring, and the solver of run.method");
   run->add_option("case", case_file, "case file (TOML)")->required();
   run->add_option("--output,-o", output_dir, "output folder (created if needed)")->capture_default_str();
   run->add_option("--threads", threads, "number of threads (default: all cores)")->check(CLI::NonNegativeNumber);
-  run->footer("Outputs: hydrostatics.csv, restoring.csv, mesh.vtp, run.json.\n\nCase file keys (TOML), with defaults:\n" +
+  run->footer("Outputs: hydrostatics.csv, restoring.csv, mesh.vtp, run.json; with frequencies (run.method = \"strip\"\n"
+              "or \"rankine\") also radiation.csv, excitation.csv, motions.csv, hydrodynamics.nc, WAMIT files and\n"
+              "statistics.csv ([sea_state]); rankine with free_surface.wave_pattern_omega_nd: freesurface_*.vtp,\n"
+              "wave_pattern_*.csv, waterline.csv.\n\nCase file keys (TOML), with defaults:\n" +
               seakeep::io::case_keys_help());
 
   std::string mesh_case, mesh_output = "out";

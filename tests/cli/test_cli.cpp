@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -41,6 +42,29 @@ Result run(const std::string& args) {
   const int raw = pclose(pipe);
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return r;
+}
+
+/// The data rows of a seakeep CSV whose cells are all numbers (comments and the header left out).
+std::vector<std::vector<double>> numeric_rows(const fs::path& file) {
+  std::vector<std::vector<double>> rows;
+  std::ifstream csv(file);
+  std::string line;
+  while (std::getline(csv, line)) {
+    if (line.empty() || line[0] == '#' || std::isalpha(static_cast<unsigned char>(line[0]))) continue;
+    std::vector<double> v;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) v.push_back(std::stod(cell));
+    rows.push_back(v);
+  }
+  return rows;
+}
+
+std::string file_text(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 struct BadInput {
@@ -108,7 +132,7 @@ TEST_P(Examples, RunAndWriteEveryOutput) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
     EXPECT_FALSE(fs::exists(out / (std::string(f) + ".partial"))) << f;
   }
-  if (GetParam().find("strip") != std::string::npos) {
+  if (GetParam().rfind("wigley3", 0) == 0) {
     for (const char* f : {"radiation.csv", "excitation.csv", "motions.csv", "statistics.csv"}) {
       EXPECT_TRUE(fs::exists(out / f)) << f;
     }
@@ -130,36 +154,29 @@ TEST(Cli, StripExampleWritesSolverOutputsAndHeaveRaoTendsToOneInLongWaves) {
   for (const char* f : {"radiation.csv", "excitation.csv", "motions.csv", "statistics.csv"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   }
-  std::ifstream csv(out / "motions.csv");
-  std::string line;
-  bool header = false;
   int checked = 0;
-  while (std::getline(csv, line)) {
-    if (line == "froude,speed,heading_deg,omega_wave,omega,wavelength_ratio,i,re,im,abs,phase_deg") header = true;
-    if (line.empty() || line[0] == '#' || line[0] == 'f') continue;
-    std::vector<double> v;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) v.push_back(std::stod(cell));
-    ASSERT_EQ(v.size(), 11u) << line;
+  for (const auto& v : numeric_rows(out / "motions.csv")) {
+    ASSERT_EQ(v.size(), 11u);
     // lambda/L = 12: heave follows the wave within 2 % (the long-wave limit is 1, issue 5).
     if (std::abs(v[5] - 12.0) < 1e-9 && v[6] == 3.0) {
-      EXPECT_NEAR(v[9], 1.0, 0.02) << line;
+      EXPECT_NEAR(v[9], 1.0, 0.02) << v[0];
       ++checked;
     }
   }
+  const bool header = file_text(out / "motions.csv").find(
+                          "\nfroude,speed,heading_deg,omega_wave,omega,wavelength_ratio,i,re,im,abs,phase_deg\n") !=
+                      std::string::npos;
   EXPECT_TRUE(header);
   EXPECT_EQ(checked, 2);  // one per Froude number
-  std::ifstream json(out / "run.json");
-  std::stringstream text;
-  text << json.rdbuf();
-  EXPECT_NE(text.str().find("\"motions.csv\""), std::string::npos);
-  EXPECT_EQ(text.str().find("not solved yet"), std::string::npos);
+  const std::string json = file_text(out / "run.json");
+  EXPECT_NE(json.find("\"motions.csv\""), std::string::npos);
+  EXPECT_EQ(json.find("not solved yet"), std::string::npos);
 
   // Point motions: at the origin the vertical displacement is the heave itself (same m0); at the
   // bow pitch adds to it in head seas near resonance, and the relative motion is reported.
   std::map<std::string, double> m0;
   std::ifstream stats(out / "statistics.csv");
+  std::string line;
   while (std::getline(stats, line)) {
     if (line.empty() || line[0] == '#' || line.rfind("froude", 0) == 0) continue;
     std::vector<std::string> cells;
@@ -172,6 +189,59 @@ TEST(Cli, StripExampleWritesSolverOutputsAndHeaveRaoTendsToOneInLongWaves) {
   ASSERT_TRUE(m0.count("heave") && m0.count("point1_vertical_displacement") && m0.count("point2_relative_vertical_motion"));
   EXPECT_NEAR(m0["point1_vertical_displacement"] / m0["heave"], 1.0, 1e-12);
   EXPECT_GT(m0["point2_vertical_displacement"], m0["heave"]);
+}
+
+// A coarse Rankine run (tests/data/cases/rankine_small.toml, seconds): every output is written,
+// the heave coefficients are physical and heave excitation reaches its long-wave limit.
+TEST(Cli, RankineCaseWritesSolverOutputsAndHeaveExcitationTendsToRhoGAwp) {
+  const fs::path out = fs::path(SEAKEEP_CLI_SCRATCH) / "rankine_small";
+  fs::remove_all(out);
+  const Result r = run("run '" + std::string(SEAKEEP_TEST_DATA_DIR) + "/cases/rankine_small.toml' --output '" + out.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"radiation.csv", "excitation.csv", "motions.csv", "run.json", "freesurface_Fr0.400_w4.00.vtp",
+                        "wave_pattern_Fr0.400_w4.00.csv", "waterline.csv", "hydrodynamics.nc"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+
+  int heave_rows = 0;
+  for (const auto& v : numeric_rows(out / "radiation.csv")) {
+    ASSERT_EQ(v.size(), 9u);
+    if (v[5] == 3.0 && v[6] == 3.0) {
+      EXPECT_GT(v[7], 0.0) << "A33 at omega = " << v[2];
+      EXPECT_GT(v[8], 0.0) << "B33 at omega = " << v[2];
+      ++heave_rows;
+    }
+  }
+  EXPECT_EQ(heave_rows, 3);  // one per wave frequency (distinct encounter frequencies)
+
+  double waterplane_area = 0.0;
+  std::istringstream hydrostatics(file_text(out / "hydrostatics.csv"));
+  for (std::string line; std::getline(hydrostatics, line);)
+    if (line.rfind("waterplane_area,", 0) == 0) waterplane_area = std::stod(line.substr(16));
+  ASSERT_GT(waterplane_area, 0.0);
+  const double rho_g_awp = 1000.0 * 9.81 * waterplane_area;
+  // Long-wave limit X3 -> rho g A_wp (issue 5). At lambda/L = 16 (k0 L = 0.39) the Froude-Krylov
+  // force is below the limit by about k0 V / A_wp + (k0 L)^2 <xi^2> / 8 = 1.6 % + 0.4 % (depth
+  // decay over the draft, the wave's variation along the waterplane, <xi^2> = 1/5 for a Wigley
+  // waterline); diffraction at forward speed and the coarse 20 x 4 hull add a few per cent more.
+  // 6 % allows that and still catches a wrong factor (2, rho g or the amplitude).
+  constexpr double long_wave_tolerance = 0.06;
+  int long_wave_rows = 0;
+  for (const auto& v : numeric_rows(out / "excitation.csv"))
+    if (std::abs(v[5] - 16.0) < 1e-9 && v[6] == 3.0) {
+      EXPECT_NEAR(v[9] / rho_g_awp, 1.0, long_wave_tolerance) << "|X3| = " << v[9] << " N/m";
+      ++long_wave_rows;
+    }
+  EXPECT_EQ(long_wave_rows, 1);
+
+  const std::string json = file_text(out / "run.json");
+  for (const char* key : {"\"rankine\"", "\"hull_panels\"", "\"free_surface_panels\"", "\"unknowns_per_parity\"",
+                          "\"influence_build\"", "\"assembly\"", "\"factorization\"", "\"solves\"", "\"forces\"",
+                          "shifted 1 panel upstream", "pressure form"})
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  EXPECT_EQ(json.find("not solved yet"), std::string::npos);
+  const std::string vtp = file_text(out / "freesurface_Fr0.400_w4.00.vtp");
+  for (const char* array : {"heave_amplitude", "pitch_phase_deg", "diffraction_180deg_amplitude", "conventions:"})
+    EXPECT_NE(vtp.find(array), std::string::npos) << array;
 }
 
 TEST(Cli, HelpListsEveryCaseTable) {

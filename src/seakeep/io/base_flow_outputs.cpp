@@ -17,12 +17,13 @@ baseflow::MTermMethod m_term_method(const std::string& name) {
 }
 
 UnitSpeedBaseFlow unit_speed_double_body(const mesh::PanelMesh& hull, double rho, baseflow::MTermMethod method) {
-  const baseflow::DoubleBodyFlow flow(hull, 1.0, /*mirror_in_free_surface=*/true);
+  auto flow = std::make_shared<const baseflow::DoubleBodyFlow>(hull, 1.0, /*mirror_in_free_surface=*/true);
   UnitSpeedBaseFlow out;
-  out.flow = baseflow::hull_flow(flow, method);
+  out.flow = baseflow::hull_flow(*flow, method);
   out.correction = baseflow::double_body_speed_correction(hull, out.flow, rho);
   out.method = method == baseflow::MTermMethod::surface_fit ? "surface-fit"
                : method == baseflow::MTermMethod::thesis_extrapolation ? "thesis-extrapolation" : "direct";
+  out.solution = std::move(flow);
   return out;
 }
 

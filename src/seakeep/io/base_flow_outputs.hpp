@@ -13,8 +13,13 @@
 #include "seakeep/hydrostatics/hydrostatics.hpp"
 #include "seakeep/io/vtk_writer.hpp"
 
+#include <memory>
 #include <optional>
 #include <string>
+
+namespace seakeep::baseflow {
+class DoubleBodyFlow;
+}  // namespace seakeep::baseflow
 
 namespace seakeep::io {
 
@@ -23,6 +28,9 @@ struct UnitSpeedBaseFlow {
   baseflow::HullFlow flow;                  ///< W [m/s per m/s], H [1/s per m/s], m_j per m/s
   hydrostatics::Matrix6 correction;         ///< ΔC for U = 1 m/s [N/m, N, N m per (m/s)²]
   std::string method;                       ///< the m_j method used
+  /// The solved U = 1 flow itself: the Rankine solver samples it on the free surface too
+  /// (frequency::double_body_samples), so the flow is solved once per run.
+  std::shared_ptr<const baseflow::DoubleBodyFlow> solution;
 };
 
 /// Parses run.m_terms ("surface-fit", "thesis-extrapolation", "direct").

@@ -13,16 +13,22 @@
 
 namespace seakeep::io {
 
-std::string vtp_text(const mesh::PanelMesh& stored, const std::vector<CellArray>& extra) {
+std::string vtp_text(const mesh::PanelMesh& stored, const std::vector<CellArray>& extra,
+                     const std::vector<std::string>& comments) {
   const mesh::PanelMesh whole = stored.expanded();
   std::size_t n_points = 0;
   for (const auto& p : whole.panels()) n_points += p.n_vertices();
 
   std::ostringstream os;
   os << "<?xml version=\"1.0\"?>\n"
-     << "<!-- seakeep " << version << ": hull panels of " << stored.name() << " -->\n"
-     << "<!-- conventions: " << conventions::summary << " -->\n"
-     << "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PolyData>\n"
+     << "<!-- seakeep " << version << ": panels of " << stored.name() << " -->\n"
+     << "<!-- conventions: " << conventions::summary << " -->\n";
+  // "--" may not appear inside an XML comment.
+  for (std::string line : comments) {
+    for (auto at = line.find("--"); at != std::string::npos; at = line.find("--")) line.replace(at, 2, "- ");
+    os << "<!-- " << line << " -->\n";
+  }
+  os << "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PolyData>\n"
      << "<Piece NumberOfPoints=\"" << n_points << "\" NumberOfPolys=\"" << whole.n_panels() << "\">\n"
      << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   for (const auto& p : whole.panels())

@@ -24,8 +24,10 @@ struct CellArray {
   std::vector<double> values;
 };
 
-/// The .vtp text of `mesh` with optional extra cell arrays.
-[[nodiscard]] std::string vtp_text(const mesh::PanelMesh& mesh, const std::vector<CellArray>& extra = {});
+/// The .vtp text of `mesh` with optional extra cell arrays and extra comment lines (what the
+/// arrays mean, their units), each written as an XML comment after the conventions.
+[[nodiscard]] std::string vtp_text(const mesh::PanelMesh& mesh, const std::vector<CellArray>& extra = {},
+                                   const std::vector<std::string>& comments = {});
 
 /// Writes vtp_text(mesh, extra) to `path` atomically.
 void write_vtp(const mesh::PanelMesh& mesh, const std::filesystem::path& path, const std::vector<CellArray>& extra = {});

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: The seakeep authors
+
+/// @file
+/// run.method = "rankine" in `seakeep run`: the frequency-domain Rankine panel method
+/// (frequency/rankine_solver.hpp) per speed, with the double-body or Neumann-Kelvin base flow,
+/// over the case's wave grid (run.wavelength_ratio x run.headings_deg) and radiation frequencies
+/// (run.omega / omega_nd), and the free-surface wave patterns of
+/// free_surface.wave_pattern_omega_nd. The coefficients go on to io/wave_response_outputs.hpp.
+
+#pragma once
+
+#include "seakeep/io/base_flow_outputs.hpp"
+#include "seakeep/io/case_file.hpp"
+#include "seakeep/io/hydrostatics_tables.hpp"
+#include "seakeep/io/run_case.hpp"
+
+#include <toml++/toml.h>
+
+#include <filesystem>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace seakeep::io {
+
+/// What a solver stage adds to the outputs, the log and run.json.
+struct SolverStage {
+  std::vector<std::string> files;     ///< files written
+  std::vector<std::string> notes;     ///< run.json notes (conventions and choices of the method)
+  std::vector<std::string> warnings;  ///< run.json warnings (already logged)
+  toml::table details;                ///< run.json section of the method
+};
+
+/// Stops a Rankine case at once when any encounter frequency of any speed (wave grid, radiation
+/// frequencies, wave patterns) has U = 0 or tau = omega U / g <= 1/4 + freesurface::tau_margin,
+/// which the shifted-collocation radiation condition cannot treat.
+/// @throws InputError naming the case file, the speed, the frequency and tau.
+void require_rankine_frequencies(const Case& c, const std::vector<RestoringAtSpeed>& speeds, double length);
+
+/// Runs the Rankine solver for every speed and writes its outputs into `dir`. `base` is the
+/// double-body flow of the run (required for run.linearization = "double-body"). Adds the
+/// stage's total time to `timings` (key "rankine").
+[[nodiscard]] SolverStage run_rankine(const Case& c, const PreparedHull& p, const std::vector<RestoringAtSpeed>& speeds,
+                                      const UnitSpeedBaseFlow* base, const std::filesystem::path& dir,
+                                      std::ostream& log, toml::table& timings);
+
+}  // namespace seakeep::io
