@@ -71,9 +71,9 @@ int main(int argc, char** argv) {
     const auto c_hs = hydrostatics::restoring_matrix(hs, mass, env);
     hydrostatics::Matrix6 c_total = c_hs;
     if (lin == "db") c_total += speed * speed * baseflow::double_body_speed_correction(hull, baseflow::hull_flow(*db, baseflow::MTermMethod::surface_fit), env.rho);
-    std::printf("%s\n\n| grid | ppl | N (half) | omega\' | lambda/L | a33 | b33 | a55 | b55 | a35 | b35 | a53 | b53 | |X3| | |X5| | xi3/A | arg xi3 | xi5 L/A | arg xi5 | build s | solve s |\n",
+    std::printf("%s\n\n| grid | ppl | N (half) | omega\' | lambda/L | a33 | b33 | a55 | b55 | a35 | b35 | a53 | b53 | |X3| | |X5| | |X5 FK| | xi3/A | arg xi3 | xi5 L/A | arg xi5 | build s | solve s |\n",
                 lin == "nk" ? "Neumann-Kelvin" : "double body (m_j surface fit)");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const double gid : grid_ids) {
       const Extent e = extents[static_cast<int>(gid) - 1];
       for (const double ppl : ppls) {
@@ -103,11 +103,12 @@ int main(int argc, char** argv) {
         xi(2) = x2(0);
         xi(4) = x2(1);
         const double deg = 180.0 / std::numbers::pi;
-        std::printf("| %d | %.0f | %zu | %.2f | %.3f | %.5f | %.4f | %.5f | %.5f | %.5f | %.5f | %.5f | %.5f | %.4f | %.4f | %.4f | %.1f | %.3f | %.1f | %.1f | %.1f |\n",
+        std::printf("| %d | %.0f | %zu | %.2f | %.3f | %.5f | %.4f | %.5f | %.5f | %.5f | %.5f | %.5f | %.5f | %.4f | %.4f | %.4f | %.4f | %.1f | %.3f | %.1f | %.1f | %.1f |\n",
                     static_cast<int>(gid), ppl, solver.n_unknowns(), omega_nd, 2 * std::numbers::pi / k0 / length, a(2, 2) / rv, b(2, 2) / rv * t, a(4, 4) / (rv * length * length),
                     b(4, 4) / (rv * length * length) * t, a(2, 4) / (rv * length), b(2, 4) / (rv * length) * t, a(4, 2) / (rv * length),
                     b(4, 2) / (rv * length) * t, std::abs(r.excitation[0](2)) / (env.rho * env.g * volume / length),
-                    std::abs(r.excitation[0](4)) / (env.rho * env.g * volume), std::abs(xi(2)), std::arg(xi(2)) * deg,
+                    std::abs(r.excitation[0](4)) / (env.rho * env.g * volume),
+                    std::abs(r.froude_krylov[0](4)) / (env.rho * env.g * volume), std::abs(xi(2)), std::arg(xi(2)) * deg,
                     std::abs(xi(4)) * length, std::arg(xi(4)) * deg, solver.build_seconds(), solve_s);
         std::fflush(stdout);
         }

@@ -67,6 +67,11 @@ struct IncidentField {
     return Eigen::Vector3cd(Complex(0.0, -s * k0 * std::cos(wave.heading)) * p,
                             Complex(0.0, -s * k0 * std::sin(wave.heading)) * p, k0 * p);
   }
+  // The derivative d . grad phi0 along a real vector d (no conjugation, unlike Eigen's dot).
+  [[nodiscard]] Complex derivative(const Vec3& x, const Vec3& d) const {
+    const Eigen::Vector3cd grad = gradient(x);
+    return grad(0) * d.x() + grad(1) * d.y() + grad(2) * d.z();
+  }
   // L_omega[phi0] at x on z = 0 with base flow f (compact form of §2.3).
   [[nodiscard]] Complex surface_operator(const Vec3& x, const freesurface::SurfaceFlow& f, double omega) const {
     const double k0 = wave.wave_number;
@@ -309,8 +314,8 @@ FrequencyResult RankineSolver::solve(double omega, std::span<const IncidentWave>
     for (Eigen::Index i = 0; i < nb; ++i) {
       const Vec3& x = hull_points_[static_cast<std::size_t>(i)];
       const Vec3& nv = hull_normal_vectors_[static_cast<std::size_t>(i)];
-      dn_port(i, w) = field.gradient(x).dot(nv.cast<Complex>());
-      dn_star(i, w) = field.gradient(mirrored(x)).dot(mirrored(nv).cast<Complex>());
+      dn_port(i, w) = field.derivative(x, nv);
+      dn_star(i, w) = field.derivative(mirrored(x), mirrored(nv));
     }
     for (Eigen::Index r = 0; r < nf; ++r) {
       const std::size_t pt = row_point_[static_cast<std::size_t>(r)];
@@ -328,7 +333,7 @@ FrequencyResult RankineSolver::solve(double omega, std::span<const IncidentWave>
         const Vec3 xs = side == 0 ? x : mirrored(x);
         const Vec3 ws = side == 0 ? w_port : mirrored(w_port);
         const Complex phi0 = field.phi(xs);
-        const Complex pressure = i_omega * phi0 + field.gradient(xs).dot(ws.cast<Complex>());
+        const Complex pressure = i_omega * phi0 + field.derivative(xs, ws);
         for (int k = 0; k < 6; ++k) {
           const double parity = side == 0 ? 1.0 : y_parity[static_cast<std::size_t>(k)];
           const double nk = parity * normals_(i, k);
