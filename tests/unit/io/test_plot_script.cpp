@@ -145,6 +145,34 @@ TEST(PlotScript, CompareOverlaysTheCurvesOfSeveralRunsLabelledByTheirFolders) {
   EXPECT_FALSE(std::filesystem::exists(a / "added_mass.png")) << "--output keeps the run folders clean";
 }
 
+TEST(PlotScript, WavePatternGetsOnePlanViewPerProblemAroundTheHull) {
+  const auto python = python_with_matplotlib();
+  if (!python) GTEST_SKIP() << "no python3 with matplotlib";
+  const auto dir = scratch_dir();
+  write_synthetic_run(dir);
+  // A 3 m hull with a parabolic waterline, centroids on a plan-view grid outside it (both sides).
+  std::ofstream(dir / "waterline.csv") << "# waterline\nx,y\n-1.5,0\n-0.75,0.1125\n0,0.15\n0.75,0.1125\n1.5,0\n";
+  std::ofstream pattern(dir / "wave_pattern_Fr0.300_w3.50.csv");
+  pattern << "# seakeep: wave elevation\nproblem,panel,x,y,re,im\n";
+  for (const char* problem : {"heave", "diffraction_180deg"}) {
+    int panel = 0;
+    for (double x = -3.0; x <= 1.5; x += 0.15)
+      for (double y = -3.0; y <= 3.0; y += 0.15) {
+        const double half_breadth = std::abs(x) < 1.5 ? 0.15 * (1 - x * x / 2.25) : 0.0;
+        if (std::abs(y) <= half_breadth) continue;
+        pattern << problem << "," << panel++ << "," << x << "," << y << "," << std::cos(4 * x) * std::exp(-std::abs(y))
+                << ",0\n";
+      }
+  }
+  pattern.close();
+  const ScriptRun r = run_script(*python, dir);
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* png : {"wave_pattern_Fr0.300_w3.50_heave.png", "wave_pattern_Fr0.300_w3.50_diffraction_180deg.png"}) {
+    EXPECT_TRUE(is_png(dir / png)) << png << "\n" << r.output;
+    EXPECT_NE(read(dir / "report.html").find(std::string("<img src='") + png), std::string::npos) << png;
+  }
+}
+
 TEST(PlotScript, FolderWithoutResultsStillGetsAReport) {
   const auto python = python_with_matplotlib();
   if (!python) GTEST_SKIP() << "no python3 with matplotlib";
