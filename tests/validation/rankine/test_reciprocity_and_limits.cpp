@@ -102,6 +102,43 @@ TEST(LongWaveLimit, HeaveExcitingForceTendsToTheWaterplaneStiffness) {
   EXPECT_LT(deviation[1] * 2.5, deviation[0]);
 }
 
+TEST(FroudeKrylov, MatchesTheIntegralOverTheExactHull) {
+  // X_FK,k = -rho g int e^{k0 z} e^{-i s k0 (x cos b + y sin b)} n_k dS (equation sheet §1) on
+  // the exact Wigley III surface y = f(x, z), where n dS = (-f_x, 1, -f_z) dx dz on the port side:
+  // a 2-D trapezoid rule on 1200 x 300 points (converged to 1e-5) against the solver's
+  // one-point-per-panel sum on 40 x 8 panels, head seas, lambda/L = 1.38. Tolerance 1 %:
+  // the panel sum's O(h^2) error, measured 0.03 % (heave) and 0.09 % (pitch).
+  const WigleyCase w = wigley_iii();
+  const hull::WigleyHull exact(*hull::wigley_form("journee-III"));
+  const double speed = 0.3 * std::sqrt(env.g * w.length);
+  const double omega = 3.5 * std::sqrt(env.g / w.length);
+  const double k0 = head_sea_wave_number(omega, speed);
+  const double draft = 0.1875;
+  const int nx = 1200, nz = 300;
+  const double hx = w.length / nx, hz = draft / nz, d = 1e-6;
+  std::complex<double> fk3 = 0.0, fk5 = 0.0;
+  for (int i = 0; i <= nx; ++i)
+    for (int j = 0; j <= nz; ++j) {
+      const double x = -0.5 * w.length + i * hx, z = -draft + j * hz;
+      const double weight = (i == 0 || i == nx ? 0.5 : 1.0) * (j == 0 || j == nz ? 0.5 : 1.0) * hx * hz;
+      const double xc = std::clamp(x, -0.5 * w.length + d, 0.5 * w.length - d), zc = std::clamp(z, -draft + d, -d);
+      const double fx = (exact.half_breadth(xc + d, zc) - exact.half_breadth(xc - d, zc)) / (2 * d);
+      const double fz = (exact.half_breadth(xc, zc + d) - exact.half_breadth(xc, zc - d)) / (2 * d);
+      const std::complex<double> p = -2.0 * env.rho * env.g * std::exp(k0 * z) * std::exp(std::complex<double>(0.0, k0 * x)) * weight;
+      fk3 += p * (-fz);
+      fk5 += p * (z * -fx - x * -fz);
+    }
+  const freesurface::FreeSurfaceGrid grid(w.waterline, {.upstream = 0.3, .downstream = 0.5, .side = 0.5, .panels_per_length = 10});
+  const RankineSolver solver(w.hull, grid, speed, env);
+  const IncidentWave wave{std::numbers::pi, k0, 1};
+  const auto r = solver.solve(omega, std::span(&wave, 1));
+  std::printf("FK3 %.2f vs %.2f, FK5 %.3f vs %.3f\n", std::abs(r.froude_krylov[0](2)), std::abs(fk3),
+              std::abs(r.froude_krylov[0](4)), std::abs(fk5));
+  const double tolerance = 0.01;
+  EXPECT_LT(std::abs(r.froude_krylov[0](2) - fk3), tolerance * std::abs(fk3));
+  EXPECT_LT(std::abs(r.froude_krylov[0](4) - fk5), tolerance * std::abs(fk5));
+}
+
 TEST(HeadingSymmetry, MirrorHeadingsGiveMirrorForces) {
   // X_k(-beta) = p_k X_k(beta), p = (+, -, +, -, +, -): the incident wave's y-even and y-odd
   // parts solved with their images must recombine exactly (round-off), double-body base flow
