@@ -70,16 +70,36 @@ def reciprocity_figure(files, out):
     plt.close(fig)
 
 
+def heading_figure(rows, out):
+    fig, axes = plt.subplots(2, 3, figsize=(13, 7))
+    names = ["|X1|/(ρgA_wp)", "|X2|/(ρgA_wp)", "|X3|/(ρgA_wp)", "|X4|/(ρgA_wp L)", "|X5|/(ρgA_wp L)", "|X6|/(ρgA_wp L)"]
+    for k, ax in enumerate(axes.flat):
+        for method, data in rows.items():
+            colour, line, label = STYLE[method]
+            ax.plot([d["heading_deg"] for d in data], [d[f"x{k + 1}"] for d in data], line, color=colour, marker=".", label=label)
+        ax.set_xlabel("heading β [deg] (180 = head seas)")
+        ax.set_ylabel(names[k])
+        ax.grid(alpha=0.3)
+    axes[0][0].legend(fontsize=8)
+    fig.suptitle("Journée III, Fr 0.3, λ/L = 1: exciting forces against heading")
+    fig.tight_layout()
+    fig.savefig(out, dpi=80)
+    plt.close(fig)
+
+
 def main():
     src, dst = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])
     dst.mkdir(parents=True, exist_ok=True)
     reciprocity = []
-    for path in sorted(src.glob("*_Fr*.csv")):
+    for path in sorted(p for p in src.glob("*_Fr*.csv") if not p.name.startswith("heading")):
         rows = read(path)
         stem = path.stem
         sweep_figure(rows, stem.replace("_Fr", ", Fr "), dst / f"rankine_{stem.replace('.', '')}.png")
         if stem.endswith("Fr0.3"):
             reciprocity.append((stem.split("_")[0], rows))
+    heading = src / "heading_journee-III_Fr0.3.csv"
+    if heading.exists():
+        heading_figure(read(heading), dst / "rankine_heading_journee-III_Fr03.png")
     if reciprocity:
         reciprocity_figure(reciprocity, dst / "rankine_timman_newman.png")
 
