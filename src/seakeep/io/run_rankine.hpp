@@ -14,6 +14,7 @@
 #include "seakeep/io/case_file.hpp"
 #include "seakeep/io/hydrostatics_tables.hpp"
 #include "seakeep/io/run_case.hpp"
+#include "seakeep/io/wave_response_outputs.hpp"
 
 #include <toml++/toml.h>
 
@@ -23,14 +24,6 @@
 #include <vector>
 
 namespace seakeep::io {
-
-/// What a solver stage adds to the outputs, the log and run.json.
-struct SolverStage {
-  std::vector<std::string> files;     ///< files written
-  std::vector<std::string> notes;     ///< run.json notes (conventions and choices of the method)
-  std::vector<std::string> warnings;  ///< run.json warnings (already logged)
-  toml::table details;                ///< run.json section of the method
-};
 
 /// Stops a Rankine case at once when any encounter frequency of any speed (wave grid, radiation
 /// frequencies, wave patterns) has U = 0 or tau = omega U / g <= 1/4 + freesurface::tau_margin,

@@ -16,6 +16,8 @@
 #include "seakeep/results/excitation_table.hpp"
 #include "seakeep/results/radiation_table.hpp"
 
+#include <toml++/toml.h>
+
 #include <filesystem>
 #include <optional>
 #include <ostream>
@@ -47,6 +49,14 @@ struct SpeedCoefficients {
   /// has no such list (radiation is then left out of those files for every speed).
   std::optional<results::RadiationTable> common_radiation;
   results::ExcitationTable excitation;     ///< X on the speed's wave grid
+};
+
+/// What a solver stage adds to the outputs, the log and run.json.
+struct SolverStage {
+  std::vector<std::string> files;     ///< files written
+  std::vector<std::string> notes;     ///< run.json notes (conventions and choices of the method)
+  std::vector<std::string> warnings;  ///< run.json warnings (already logged)
+  toml::table details;                ///< run.json section of the method
 };
 
 /// Solves the equation of motion per speed and writes the outputs into `dir`; `solver` names
