@@ -229,30 +229,44 @@ RankineSolver::MatrixXc RankineSolver::system(const Parity& p, SurfaceCondition 
   const auto nb = static_cast<Eigen::Index>(n_hull_);
   const auto nf = static_cast<Eigen::Index>(n_fs_);
   const Eigen::Index n = nb + nf;
-  MatrixXc a(n, n);
-  a.topRows(nb) = p.hull_kn.cast<Complex>();
-  // Row r of the free surface: sum of coefficient x block row at its collocation point.
+  // Coefficients of the blocks in each free-surface row (§5.2), at the row's collocation point.
+  enum Block { z, zero, x, y, xx, xy, yy, n_blocks };
+  Eigen::Matrix<Complex, Eigen::Dynamic, n_blocks> coefficient = Eigen::Matrix<Complex, Eigen::Dynamic, n_blocks>::Zero(nf, n_blocks);
   const Complex i_omega(0.0, omega);
   for (Eigen::Index r = 0; r < nf; ++r) {
-    const std::size_t pt = row_point_[static_cast<std::size_t>(r)];
-    const auto e = static_cast<Eigen::Index>(pt);
-    const freesurface::SurfaceFlow& f = flow_.surface[pt];
-    auto row = a.row(nb + r);
+    const freesurface::SurfaceFlow& f = flow_.surface[row_point_[static_cast<std::size_t>(r)]];
     switch (condition) {
-      case SurfaceCondition::rigid_lid: row = p.fs_k1z.row(e).cast<Complex>(); break;
-      case SurfaceCondition::infinite_frequency: row = p.fs_k0.row(e).cast<Complex>(); break;
-      case SurfaceCondition::linearized: {
-        const Complex c0 = -omega * omega - i_omega * f.phi_zz;
-        const Complex cx = (2.0 * i_omega - f.phi_zz) * f.u + f.dx_w2;
-        row = env_.g * p.fs_k1z.row(e).cast<Complex>() + c0 * p.fs_k0.row(e).cast<Complex>() +
-              cx * p.fs_k1x.row(e).cast<Complex>() + Complex(f.u * f.u) * p.fs_k2xx.row(e).cast<Complex>();
-        if (lateral_flow_) {
-          const Complex cy = (2.0 * i_omega - f.phi_zz) * f.v + f.dy_w2;
-          row += cy * p.fs_k1y.row(e).cast<Complex>() + Complex(2.0 * f.u * f.v) * p.fs_k2xy.row(e).cast<Complex>() +
-                 Complex(f.v * f.v) * p.fs_k2yy.row(e).cast<Complex>();
-        }
+      case SurfaceCondition::rigid_lid: coefficient(r, z) = 1.0; break;
+      case SurfaceCondition::infinite_frequency: coefficient(r, zero) = 1.0; break;
+      case SurfaceCondition::linearized:
+        coefficient(r, z) = env_.g;
+        coefficient(r, zero) = -omega * omega - i_omega * f.phi_zz;
+        coefficient(r, x) = (2.0 * i_omega - f.phi_zz) * f.u + f.dx_w2;
+        coefficient(r, y) = (2.0 * i_omega - f.phi_zz) * f.v + f.dy_w2;
+        coefficient(r, xx) = f.u * f.u;
+        coefficient(r, xy) = 2.0 * f.u * f.v;
+        coefficient(r, yy) = f.v * f.v;
         break;
-      }
+    }
+  }
+  const std::array<const Eigen::MatrixXd*, n_blocks> blocks{&p.fs_k1z, &p.fs_k0, &p.fs_k1x, &p.fs_k1y,
+                                                            &p.fs_k2xx, &p.fs_k2xy, &p.fs_k2yy};
+  MatrixXc a(n, n);
+  // Column by column (the storage order): the hull rows, then each free-surface row gathers its
+  // collocation point's entries, contiguous for the shifted rows of one grid line.
+#ifdef SEAKEEP_WITH_OPENMP
+#pragma omp parallel for schedule(static)
+#endif
+  for (Eigen::Index j = 0; j < n; ++j) {
+    Complex* column = a.col(j).data();
+    const double* kn = p.hull_kn.col(j).data();
+    for (Eigen::Index i = 0; i < nb; ++i) column[i] = kn[i];
+    for (Eigen::Index r = 0; r < nf; ++r) column[nb + r] = 0.0;
+    for (int b = 0; b < n_blocks; ++b) {
+      if (blocks[static_cast<std::size_t>(b)]->size() == 0) continue;  // Neumann-Kelvin: no y blocks (v = 0)
+      const double* k = blocks[static_cast<std::size_t>(b)]->col(j).data();
+      const Complex* c = coefficient.col(b).data();
+      for (Eigen::Index r = 0; r < nf; ++r) column[nb + r] += c[r] * k[row_point_[static_cast<std::size_t>(r)]];
     }
   }
   return a;
