@@ -112,11 +112,11 @@ FreeSurfaceGrid::FreeSurfaceGrid(const Waterline& wl, const GridOptions& options
   if (options.upstream > 0.0) append_uniform(x_nodes_, x_fore, x_fore + options.upstream * ship_length_, intervals(options.upstream * ship_length_, h));
   n_streamwise_ = x_nodes_.size() - 1;
 
-  // Transverse lines: the waterline rows end at y_band = max(y_max + waterline_rows h,
-  // min_band_ratio y_max); with ceil((y_band - y_max) / h) + ceil(y_max / h) of them (at least
+  // Transverse lines: the waterline rows end at y_band = y_max + max(waterline_rows h,
+  // min_band_clearance L); with ceil((y_band - y_max) / h) + ceil(y_max / h) of them (at least
   // waterline_rows + ceil(y_max / h)), their spacing is <= h at every station.
   const double y_max = *std::max_element(wl.y.begin(), wl.y.end());
-  y_band_ = std::max(y_max + options.waterline_rows * h, min_band_ratio * y_max);
+  y_band_ = y_max + std::max(options.waterline_rows * h, min_band_clearance * ship_length_);
   n_waterline_rows_ = static_cast<std::size_t>(std::max<double>(options.waterline_rows, std::ceil((y_band_ - y_max) / h - 1e-9))) +
                       static_cast<std::size_t>(std::ceil(y_max / h));
   const double y_side = options.side * ship_length_;

@@ -51,12 +51,13 @@ struct Waterline {
 /// round-off of generated coordinates (~1e-16 L), far below any panel's height.
 inline constexpr double on_waterline_fraction = 1e-9;
 
-/// The waterline rows reach at least this many widest half-breadths from the centreplane. A
-/// narrower band squeezes the rows amidships to under half their width at the ends; the
-/// strongly curved grid lines so formed gave unbounded coefficients for Journée II (B/L = 0.2)
-/// at Fr 0.2 with a band of 2.3 half-breadths, and converged ones from 3 up (measured, 30 panels
-/// per length, docs/validation.md).
-inline constexpr double min_band_ratio = 3.0;
+/// The waterline rows reach at least this far beyond the widest half-breadth, in ship lengths. A
+/// narrower band squeezes the rows amidships against their width at the ends, and the strongly
+/// curved grid lines so formed gave unbounded coefficients at Fr 0.2 and 30 panels per length
+/// for Journée II (B/L = 0.2, band 0.13 L) and the modified Wigley (full waterline, 0.13 L), and
+/// values independent of the band from 0.2 L up (measured at 30 and 40 panels per length;
+/// Journée III moves by < 1 %; docs/validation.md).
+inline constexpr double min_band_clearance = 0.2;
 
 /// Only these collocation shifts are accepted (in streamwise panel lengths): 0 (no radiation
 /// condition, for zero speed) and exactly 1 (§5.3: a fraction of a panel leaves an O(1) error in
@@ -70,7 +71,7 @@ struct GridOptions {
   double downstream = 0.8;           ///< stern to the downstream edge, in ship lengths, >= 0
   double side = 1.0;                 ///< half-width of the grid (y from 0 to side L), in ship lengths, > 0
   double panels_per_length = 30.0;   ///< streamwise panels per ship length, >= 1
-  int waterline_rows = 4;            ///< extra lines following the waterline beyond its widest point (at least; see min_band_ratio), >= 1
+  int waterline_rows = 4;            ///< extra lines following the waterline beyond its widest point (at least; see min_band_clearance), >= 1
   double collocation_shift = recommended_collocation_shift;  ///< 0 or 1 panel lengths, upstream (+x)
 };
 
