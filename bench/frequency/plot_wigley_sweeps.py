@@ -43,9 +43,9 @@ def sweep_figure(rows, title, out):
         ax.set_ylabel(labels.get(ykey, ykey.replace("_deg", " phase [deg]")))
         ax.grid(alpha=0.3)
     handles = [plt.Line2D([], [], color=c, linestyle=s) for c, s, _ in STYLE.values()]
-    fig.legend(handles, [n for _, _, n in STYLE.values()], loc="upper center", ncol=3)
+    fig.legend(handles, [n for _, _, n in STYLE.values()], loc="lower center", ncol=3)
     fig.suptitle(title + "  (coefficients per ρ∇, ρ∇L, ρ∇L² with √(L/g) for damping; head seas)", y=0.995)
-    fig.tight_layout(rect=(0, 0, 1, 0.965))
+    fig.tight_layout(rect=(0, 0.03, 1, 0.97))
     fig.savefig(out, dpi=80)
     plt.close(fig)
 
