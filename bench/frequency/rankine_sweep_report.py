@@ -27,10 +27,11 @@ def main() -> None:
         print(f"sweep / (20 LU of 2N, the whole-domain matrix) = {big['real_time'] / (20 * t2):.3f}")
         print(f"sweep / (40 LU of N, the factorizations the sweep does) = {big['real_time'] / (40 * t1):.3f}")
         print(f"sweep / (20 LU of N) = {big['real_time'] / (20 * t1):.3f}")
+    # Over the whole range, and between the two largest sizes (out of cache at both).
     for key in ("build_s", "assembly_s"):
-        a, b = sweeps[0], sweeps[-1]
-        alpha = math.log(b[key] / a[key]) / math.log(b["unknowns"] / a["unknowns"])
-        print(f"{key[:-2]} exponent (N = {int(a['unknowns'])} to {int(b['unknowns'])}): {alpha:.2f}")
+        for a, b in ((sweeps[0], sweeps[-1]), (sweeps[-2], sweeps[-1])):
+            alpha = math.log(b[key] / a[key]) / math.log(b["unknowns"] / a["unknowns"])
+            print(f"{key[:-2]} exponent (N = {int(a['unknowns'])} to {int(b['unknowns'])}): {alpha:.2f}")
 
 
 if __name__ == "__main__":
