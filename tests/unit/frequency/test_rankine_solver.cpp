@@ -3,6 +3,8 @@
 
 #include "seakeep/frequency/rankine_solver.hpp"
 
+#include "seakeep/baseflow/double_body_flow.hpp"
+#include "seakeep/baseflow/m_terms.hpp"
 #include "seakeep/core/error.hpp"
 #include "seakeep/hull/wigley.hpp"
 #include "seakeep/mesh/hull_meshing.hpp"
@@ -10,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 namespace seakeep::frequency {
@@ -129,6 +132,72 @@ TEST(RankineSolver, LimitsRefuseAShiftedGrid) {
   const HullCase s = small_wigley();
   const RankineSolver solver(s.hull, coarse_grid(s.hull), 1.0);
   EXPECT_THROW((void)solver.limit(SurfaceCondition::infinite_frequency), InputError);
+}
+
+TEST(RankineSolver, WaveElevationHasTheParityOfEachProblem) {
+  // Heave, surge, pitch and a head-sea wave are even in y; sway, roll, yaw odd (mirror rows
+  // n..2n-1 of Elevations are the stored panels' images).
+  const HullCase s = small_wigley();
+  const double speed = 0.3 * std::sqrt(g * s.length);
+  const auto grid = coarse_grid(s.hull);
+  const RankineSolver solver(s.hull, grid, speed);
+  const double omega = 3.5 * std::sqrt(g / s.length);
+  const double omega0 = (-1.0 + std::sqrt(1.0 + 4.0 * speed * omega / g)) / (2.0 * speed / g);
+  const IncidentWave head{std::numbers::pi, omega0 * omega0 / g, 1};
+  const auto r = solver.solve(omega, std::span(&head, 1), true);
+  ASSERT_TRUE(r.elevation.has_value());
+  const auto n = static_cast<Eigen::Index>(grid.n_panels());
+  const auto& e = *r.elevation;
+  ASSERT_EQ(e.radiation.rows(), 2 * n);
+  ASSERT_EQ(e.diffraction.cols(), 1);
+  for (int j = 0; j < 6; ++j) {
+    const double parity = j % 2 == 0 ? 1.0 : -1.0;
+    EXPECT_GT(e.radiation.col(j).head(n).norm(), 0.0) << "mode " << j;
+    EXPECT_LT((e.radiation.col(j).tail(n) - parity * e.radiation.col(j).head(n)).norm(),
+              1e-12 * e.radiation.col(j).norm())
+        << "mode " << j;
+  }
+  EXPECT_LT((e.diffraction.col(0).tail(n) - e.diffraction.col(0).head(n)).norm(), 1e-12 * e.diffraction.norm());
+  // More right-hand sides change only the rounding of the blocked LAPACK solve.
+  EXPECT_LT((r.radiation.added_mass - solver.radiation(omega).added_mass).norm(), 1e-10 * r.radiation.added_mass.norm())
+      << "waves do not change the radiation solve";
+}
+
+TEST(RankineSolver, WavesMustMeetTheShipAtTheSolvedFrequency) {
+  const HullCase s = small_wigley();
+  const double speed = 0.3 * std::sqrt(g * s.length);
+  const RankineSolver solver(s.hull, coarse_grid(s.hull), speed);
+  const double omega = 3.5 * std::sqrt(g / s.length);
+  const IncidentWave wrong{std::numbers::pi, omega * omega / g, 1};  // meets the ship faster than omega
+  EXPECT_THROW((void)solver.solve(omega, std::span(&wrong, 1)), InputError);
+}
+
+TEST(RankineSolver, DoubleBodySamplesScaleWithSpeed) {
+  // W, H, m_j and Phi_zz are linear in U, d(W^2) quadratic: the flow is solved once.
+  const HullCase s = small_wigley();
+  const auto grid = coarse_grid(s.hull);
+  const baseflow::DoubleBodyFlow flow(s.hull, 1.0);
+  const auto one = double_body_samples(flow, grid, 1.0, baseflow::MTermMethod::surface_fit);
+  const auto two = double_body_samples(flow, grid, 2.0, baseflow::MTermMethod::surface_fit);
+  ASSERT_EQ(one.surface.size(), RankineSolver::surface_points(grid).size());
+  ASSERT_EQ(one.hull_m.size(), s.hull.n_panels());
+  for (std::size_t i = 0; i < one.hull_m.size(); ++i) {
+    EXPECT_LT((two.hull_m[i] - 2.0 * one.hull_m[i]).norm(), 1e-12 * (1.0 + one.hull_m[i].norm()));
+    EXPECT_LT((two.hull_velocity[i] - 2.0 * one.hull_velocity[i]).norm(), 1e-12);
+  }
+  for (std::size_t i = 0; i < one.surface.size(); ++i) {
+    EXPECT_NEAR(two.surface[i].u, 2.0 * one.surface[i].u, 1e-12);
+    EXPECT_NEAR(two.surface[i].dx_w2, 4.0 * one.surface[i].dx_w2, 1e-12 * (1.0 + std::abs(one.surface[i].dx_w2)));
+  }
+  EXPECT_NEAR(one.surface.back().u, -1.0, 0.05) << "far ahead of the bow the stream is nearly uniform";
+}
+
+TEST(RankineSolver, RefusesSamplesOfAnotherGrid) {
+  const HullCase s = small_wigley();
+  const auto grid = coarse_grid(s.hull);
+  auto samples = neumann_kelvin_samples(s.hull, grid, 1.0);
+  samples.surface.pop_back();
+  EXPECT_THROW(RankineSolver(s.hull, grid, samples), InputError);
 }
 
 }  // namespace
