@@ -482,44 +482,36 @@ results::RadiationCoefficients RankineSolver::limit(SurfaceCondition condition) 
 
 WaveResults wave_results(const RankineSolver& solver, const results::WaveGrid& grid, std::ostream* progress) {
   results::validate(grid);
-  std::vector<double> omegas;
-  for (std::size_t h = 0; h < grid.n_headings(); ++h)
-    for (std::size_t f = 0; f < grid.n_frequencies(); ++f) omegas.push_back(grid.omega(h, f));
-  std::sort(omegas.begin(), omegas.end());
-  std::vector<double> distinct;
-  for (const double w : omegas)
-    if (distinct.empty() || w > distinct.back() * (1.0 + same_frequency)) distinct.push_back(w);
+  const results::EncounterGroups groups = results::group_by_encounter_frequency(grid, same_frequency);
   WaveResults out;
   out.radiation.speed = grid.speed;
   out.excitation.grid = grid;
   out.excitation.force.assign(grid.size(), results::Vector6c::Zero());
-  for (std::size_t n = 0; n < distinct.size(); ++n) {
+  for (std::size_t n = 0; n < groups.omega.size(); ++n) {
     const auto t0 = Clock::now();
+    const double omega = groups.omega[n];
     std::vector<IncidentWave> waves;
-    std::vector<std::size_t> slots;
-    for (std::size_t h = 0; h < grid.n_headings(); ++h)
-      for (std::size_t f = 0; f < grid.n_frequencies(); ++f)
-        if (std::abs(grid.omega(h, f) - distinct[n]) <= same_frequency * distinct[n] * 2.0) {
-          waves.push_back({grid.headings[h], grid.wave_number(f), grid.encounter_sign(h, f)});
-          slots.push_back(grid.index(h, f));
-        }
+    for (const std::size_t i : groups.points[n]) {
+      const std::size_t h = i / grid.n_frequencies(), f = i % grid.n_frequencies();
+      waves.push_back({grid.headings[h], grid.wave_number(f), grid.encounter_sign(h, f)});
+    }
     FrequencyResult r;
     try {
-      r = solver.solve(distinct[n], waves);
+      r = solver.solve(omega, waves);
     } catch (...) {
-      std::throw_with_nested(Error("Rankine solver at encounter frequency " + std::to_string(distinct[n]) + " rad/s"));
+      std::throw_with_nested(Error("Rankine solver at encounter frequency " + std::to_string(omega) + " rad/s"));
     }
-    out.radiation.omega.push_back(distinct[n]);
+    out.radiation.omega.push_back(omega);
     out.radiation.added_mass.push_back(r.radiation.added_mass);
     out.radiation.damping.push_back(r.radiation.damping);
-    for (std::size_t w = 0; w < waves.size(); ++w) out.excitation.force[slots[w]] = r.excitation[w];
+    for (std::size_t w = 0; w < waves.size(); ++w) out.excitation.force[groups.points[n][w]] = r.excitation[w];
     out.timings.assembly += r.timings.assembly;
     out.timings.factorization += r.timings.factorization;
     out.timings.solves += r.timings.solves;
     out.timings.forces += r.timings.forces;
     if (progress)
-      *progress << "seakeep: rankine: frequency " << n + 1 << "/" << distinct.size() << ", omega = " << distinct[n]
-                << " rad/s (tau = " << distinct[n] * grid.speed / grid.g << "), " << waves.size() << " wave"
+      *progress << "seakeep: rankine: frequency " << n + 1 << "/" << groups.omega.size() << ", omega = " << omega
+                << " rad/s (tau = " << omega * grid.speed / grid.g << "), " << waves.size() << " wave"
                 << (waves.size() == 1 ? "" : "s") << ", " << seconds_since(t0) << " s\n";
   }
   results::validate(out.radiation);

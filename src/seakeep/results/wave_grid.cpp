@@ -6,7 +6,9 @@
 #include "seakeep/core/error.hpp"
 #include "seakeep/results/encounter_frequency.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <utility>
 
 namespace seakeep::results {
@@ -74,6 +76,22 @@ void validate(const WaveGrid& grid) {
                       "omega_encounter(" << h << "," << f << ") = " << got << " rad/s but U, beta, "
                                          << "omega0 give " << expected << " rad/s");
     }
+}
+
+EncounterGroups group_by_encounter_frequency(const WaveGrid& grid, double relative_tolerance) {
+  std::vector<std::size_t> order(grid.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  const auto omega_of = [&](std::size_t i) { return std::abs(grid.omega_encounter.at(i)); };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return omega_of(a) < omega_of(b); });
+  EncounterGroups groups;
+  for (const std::size_t i : order) {
+    if (groups.omega.empty() || omega_of(i) > groups.omega.back() * (1.0 + relative_tolerance)) {
+      groups.omega.push_back(omega_of(i));
+      groups.points.emplace_back();
+    }
+    groups.points.back().push_back(i);
+  }
+  return groups;
 }
 
 }  // namespace seakeep::results

@@ -53,4 +53,13 @@ struct WaveGrid {
 /// relative). Throws InputError naming the first violation.
 void validate(const WaveGrid& grid);
 
+/// The grid's points grouped by the frequency of their ship-frame problem, so a solver factors
+/// once per group: `omega` the distinct |omega_e|, increasing (values within relative_tolerance
+/// of the group's first are one), `points` the flat indices grid.index(h, f) of each group.
+struct EncounterGroups {
+  std::vector<double> omega;                     ///< [rad/s]
+  std::vector<std::vector<std::size_t>> points;  ///< one list per omega
+};
+[[nodiscard]] EncounterGroups group_by_encounter_frequency(const WaveGrid& grid, double relative_tolerance);
+
 }  // namespace seakeep::results

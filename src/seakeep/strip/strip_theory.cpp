@@ -206,32 +206,24 @@ results::RadiationTable strip_radiation(const StripGeometry& geometry, double sp
 StripWaveResults strip_wave_results(const StripGeometry& geometry, const results::WaveGrid& grid,
                                     const Environment& env, const StripOptions& options) {
   results::validate(grid);
-  std::vector<double> omegas;
-  for (std::size_t h = 0; h < grid.n_headings(); ++h)
-    for (std::size_t f = 0; f < grid.n_frequencies(); ++f) omegas.push_back(grid.omega(h, f));
-  std::sort(omegas.begin(), omegas.end());
-  std::vector<double> distinct;
-  for (const double w : omegas)
-    if (distinct.empty() || w > distinct.back() * (1.0 + same_frequency)) distinct.push_back(w);
-  SEAKEEP_REQUIRE(!distinct.empty() && distinct.front() > 0.0,
+  const results::EncounterGroups groups = results::group_by_encounter_frequency(grid, same_frequency);
+  SEAKEEP_REQUIRE(!groups.omega.empty() && groups.omega.front() > 0.0,
                   "strip: an encounter frequency is 0 (tau = 1/4 ... the ship rides with the waves); "
                   "choose another wavelength_ratio or heading");
   StripWaveResults out;
   out.radiation.speed = grid.speed;
   out.excitation.grid = grid;
   out.excitation.force.assign(grid.size(), Vector6c::Zero());
-  for (std::size_t n = 0; n < distinct.size(); ++n) {
-    const StripSolution s = solve_strips(geometry, distinct[n], env, options);
+  for (std::size_t n = 0; n < groups.omega.size(); ++n) {
+    const StripSolution s = solve_strips(geometry, groups.omega[n], env, options);
     const auto c = global_radiation(geometry, s, grid.speed, options);
-    out.radiation.omega.push_back(distinct[n]);
+    out.radiation.omega.push_back(groups.omega[n]);
     out.radiation.added_mass.push_back(c.added_mass);
     out.radiation.damping.push_back(c.damping);
-    for (std::size_t h = 0; h < grid.n_headings(); ++h)
-      for (std::size_t f = 0; f < grid.n_frequencies(); ++f)
-        if (std::abs(grid.omega(h, f) - distinct[n]) <= same_frequency * distinct[n] * 2.0) {
-          out.excitation.force[grid.index(h, f)] =
-              exciting_force(geometry, s, grid.speed, grid.headings[h], grid.omega_wave[f], env);
-        }
+    for (const std::size_t i : groups.points[n]) {
+      const std::size_t h = i / grid.n_frequencies(), f = i % grid.n_frequencies();
+      out.excitation.force[i] = exciting_force(geometry, s, grid.speed, grid.headings[h], grid.omega_wave[f], env);
+    }
   }
   results::validate(out.radiation);
   results::validate(out.excitation);

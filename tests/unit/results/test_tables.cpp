@@ -109,5 +109,21 @@ TEST(WaveTables, ValidateChecksOneEntryPerGridPoint) {
   EXPECT_NO_THROW(validate(r));
 }
 
+TEST(WaveGrid, PointsOfOneEncounterFrequencyFormOneGroup) {
+  // At zero speed every heading meets the ship at omega0: 3 groups of 2 points, increasing. At
+  // speed head seas (180 deg) and beam seas (90 deg) meet it at different frequencies.
+  const WaveGrid still = make_wave_grid(0.0, {std::numbers::pi, 0.5 * std::numbers::pi}, {0.5, 1.0, 2.0}, 9.81);
+  const EncounterGroups groups = group_by_encounter_frequency(still, 1e-9);
+  ASSERT_EQ(groups.omega.size(), 3u);
+  EXPECT_EQ(groups.omega, (std::vector<double>{0.5, 1.0, 2.0}));
+  for (std::size_t n = 0; n < 3; ++n)
+    EXPECT_EQ(groups.points[n], (std::vector<std::size_t>{still.index(0, n), still.index(1, n)}));
+  const WaveGrid moving = make_wave_grid(1.0, {std::numbers::pi, 0.5 * std::numbers::pi}, {0.5, 1.0}, 9.81);
+  const EncounterGroups m = group_by_encounter_frequency(moving, 1e-9);
+  ASSERT_EQ(m.omega.size(), 4u);
+  for (std::size_t n = 1; n < m.omega.size(); ++n) EXPECT_GT(m.omega[n], m.omega[n - 1]);
+  for (const auto& points : m.points) EXPECT_EQ(points.size(), 1u);
+}
+
 }  // namespace
 }  // namespace seakeep::results
