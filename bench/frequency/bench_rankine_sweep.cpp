@@ -56,7 +56,7 @@ SensitivityCase make_case(double panels_per_length) {
   std::vector<double> omega_wave;
   for (int k = 0; k < 20; ++k) {
     const double omega = (2.0 + 0.25 * k) * std::sqrt(env.g / length);
-    omega_wave.push_back((-1.0 + std::sqrt(1.0 + 4.0 * speed * omega / env.g)) / (2.0 * speed / env.g));
+    omega_wave.push_back(std::sqrt(env.g * frequency::incident_wave_at_encounter(omega, speed, std::numbers::pi, env.g).wave_number));
   }
   auto waves = results::make_wave_grid(speed, {std::numbers::pi}, omega_wave, env.g);
   return {std::move(hull), std::move(grid), std::move(samples), std::move(waves)};

@@ -7,6 +7,7 @@
 // the three extents of the thesis (theory/3 §3.1), against table contab1/contab2/contab3.
 // Run: build/release/bench/rankine_convergence [nk|db|both] [ppl,...] [grids: 1,2,3] [pressure|tuck] [omega',...]
 
+#include "arguments.hpp"
 #include "seakeep/baseflow/double_body_flow.hpp"
 #include "seakeep/baseflow/m_terms.hpp"
 #include "seakeep/frequency/rankine_solver.hpp"
@@ -24,17 +25,7 @@
 #include <string>
 #include <vector>
 
-namespace {
-
-std::vector<double> parse_list(const std::string& s) {
-  std::vector<double> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) out.push_back(std::stod(item));
-  return out;
-}
-
-}  // namespace
+using seakeep::bench::parse_list;
 
 int main(int argc, char** argv) {
   using namespace seakeep;
@@ -83,11 +74,9 @@ int main(int argc, char** argv) {
         const frequency::RankineSolver solver(hull, grid, flow, env, Vec3::Zero(), form);
         for (const double omega_nd : omegas_nd) {
         const double omega = omega_nd * std::sqrt(env.g / length);
-        // Head-seas wave of encounter frequency omega: omega = omega0 + U omega0^2 / g.
-        const double omega0 = (-1.0 + std::sqrt(1.0 + 4.0 * speed * omega / env.g)) / (2.0 * speed / env.g);
-        const double k0 = omega0 * omega0 / env.g;
+        const frequency::IncidentWave wave = frequency::incident_wave_at_encounter(omega, speed, std::numbers::pi, env.g);
+        const double k0 = wave.wave_number;
         const auto t0 = std::chrono::steady_clock::now();
-        const frequency::IncidentWave wave{std::numbers::pi, k0, 1};
         const auto r = solver.solve(omega, std::span(&wave, 1));
         const double solve_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const auto& a = r.radiation.added_mass;

@@ -8,6 +8,7 @@
 // force forms (pressure, Tuck), over free-surface densities.
 // Run: build/release/bench/timman_newman_convergence [spheroid|wigley|both] [ppl,...]
 
+#include "arguments.hpp"
 #include "seakeep/baseflow/double_body_flow.hpp"
 #include "seakeep/baseflow/m_terms.hpp"
 #include "seakeep/frequency/rankine_solver.hpp"
@@ -24,17 +25,7 @@
 #include <string>
 #include <vector>
 
-namespace {
-
-std::vector<double> parse_list(const std::string& s) {
-  std::vector<double> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) out.push_back(std::stod(item));
-  return out;
-}
-
-}  // namespace
+using seakeep::bench::parse_list;
 
 int main(int argc, char** argv) {
   using namespace seakeep;

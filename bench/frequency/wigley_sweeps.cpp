@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
       std::vector<double> omega_wave;
       for (const double w : omegas_nd) {
         const double omega = w * std::sqrt(env.g / length);
-        omega_wave.push_back((-1.0 + std::sqrt(1.0 + 4.0 * speed * omega / env.g)) / (2.0 * speed / env.g));
+        omega_wave.push_back(std::sqrt(env.g * frequency::incident_wave_at_encounter(omega, speed, std::numbers::pi, env.g).wave_number));
       }
       const results::WaveGrid waves = results::make_wave_grid(speed, {std::numbers::pi}, omega_wave, env.g);
       std::ostringstream rows;

@@ -91,6 +91,19 @@ freesurface::SurfaceFlow mirrored(const freesurface::SurfaceFlow& f) {
 
 }  // namespace
 
+IncidentWave incident_wave_at_encounter(double omega, double speed, double beta, double g) {
+  const double a = speed * std::cos(beta) / g;
+  // omega0 - a omega0^2 = +omega has a root unless the wave is a following one faster than
+  // the ship can meet at this omega; then omega_e < 0 (s = -1) and a omega0^2 - omega0 = omega.
+  // The first form avoids the cancellation of (1 - sqrt(.)) / (2a) at small a.
+  if (a <= 0.0 || 4.0 * a * omega <= 1.0) {
+    const double omega0 = 2.0 * omega / (1.0 + std::sqrt(1.0 - 4.0 * a * omega));
+    return {beta, omega0 * omega0 / g, 1};
+  }
+  const double omega0 = (1.0 + std::sqrt(1.0 + 4.0 * a * omega)) / (2.0 * a);
+  return {beta, omega0 * omega0 / g, -1};
+}
+
 std::vector<Vec3> RankineSolver::surface_points(const freesurface::FreeSurfaceGrid& grid) {
   std::vector<Vec3> points = influence::panel_centroids(grid.mesh());
   const auto& x = grid.x_nodes();

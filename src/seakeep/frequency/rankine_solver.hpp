@@ -104,6 +104,11 @@ struct IncidentWave {
   int encounter_sign = 1;
 };
 
+/// The incident wave of heading beta [rad] that meets a ship at speed U [m/s] >= 0 at encounter
+/// frequency omega [rad/s] > 0: the lowest omega0 with |omega0 - U omega0^2 cos(beta) / g| = omega
+/// (s = -1 for a following wave the ship overtakes).
+[[nodiscard]] IncidentWave incident_wave_at_encounter(double omega, double speed, double beta, double g);
+
 /// Wave elevation per unit motion (radiation) or per unit wave amplitude (the scattered wave
 /// phi7 of diffraction; add eta0 for the total), at the centroids of the whole free-surface grid:
 /// rows 0..n-1 the stored (port) panels, rows n..2n-1 their mirror images (PanelMesh::expanded()).

@@ -51,21 +51,6 @@ std::vector<double> encounter_frequencies(const Case& c, const CaseFrequencies& 
   return omegas;
 }
 
-// The incident wave of heading beta [rad] whose encounter frequency is omega [rad/s]: the
-// lowest wave frequency omega0 with |omega0 - a omega0^2| = omega, a = U cos(beta)/g.
-frequency::IncidentWave incident_wave_at_encounter(double omega, double speed, double beta, double g) {
-  const double a = speed * std::cos(beta) / g;
-  // omega0 - a omega0^2 = +omega has a root unless the wave is a following one faster than
-  // the ship can meet at this omega; then omega_e < 0 (s = -1) and a omega0^2 - omega0 = omega.
-  // The first form avoids the cancellation of (1 - sqrt(.)) / (2a) at small a.
-  if (a <= 0.0 || 4.0 * a * omega <= 1.0) {
-    const double omega0 = 2.0 * omega / (1.0 + std::sqrt(1.0 - 4.0 * a * omega));
-    return {beta, omega0 * omega0 / g, 1};
-  }
-  const double omega0 = (1.0 + std::sqrt(1.0 + 4.0 * a * omega)) / (2.0 * a);
-  return {beta, omega0 * omega0 / g, -1};
-}
-
 std::string heading_label(double heading_deg) {
   char text[32];
   std::snprintf(text, sizeof text, "diffraction_%gdeg", heading_deg);
@@ -158,7 +143,7 @@ std::vector<std::string> write_wave_pattern(const RankineSetup& s, const frequen
   WavePattern pattern{sp.froude, sp.speed, omega, omega_nd, {mode_names, mode_names + 6}, {}};
   std::vector<frequency::IncidentWave> waves;
   for (std::size_t h = 0; h < s.frequencies.headings.size(); ++h) {
-    waves.push_back(incident_wave_at_encounter(omega, sp.speed, s.frequencies.headings[h], s.g()));
+    waves.push_back(frequency::incident_wave_at_encounter(omega, sp.speed, s.frequencies.headings[h], s.g()));
     pattern.problems.push_back(heading_label(s.c.run.headings_deg[h]));
   }
   const frequency::FrequencyResult r = solver.solve(omega, waves, /*with_elevation=*/true);

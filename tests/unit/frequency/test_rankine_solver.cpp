@@ -142,8 +142,7 @@ TEST(RankineSolver, WaveElevationHasTheParityOfEachProblem) {
   const auto grid = coarse_grid(s.hull);
   const RankineSolver solver(s.hull, grid, speed);
   const double omega = 3.5 * std::sqrt(g / s.length);
-  const double omega0 = (-1.0 + std::sqrt(1.0 + 4.0 * speed * omega / g)) / (2.0 * speed / g);
-  const IncidentWave head{std::numbers::pi, omega0 * omega0 / g, 1};
+  const IncidentWave head = incident_wave_at_encounter(omega, speed, std::numbers::pi, g);
   const auto r = solver.solve(omega, std::span(&head, 1), true);
   ASSERT_TRUE(r.elevation.has_value());
   const auto n = static_cast<Eigen::Index>(grid.n_panels());

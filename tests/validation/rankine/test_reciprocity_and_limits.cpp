@@ -28,8 +28,7 @@ const Environment env;
 
 // Head-sea wave number whose encounter frequency is omega at speed U: omega = omega0 + U omega0^2/g.
 double head_sea_wave_number(double omega, double speed) {
-  const double omega0 = (-1.0 + std::sqrt(1.0 + 4.0 * speed * omega / env.g)) / (2.0 * speed / env.g);
-  return omega0 * omega0 / env.g;
+  return incident_wave_at_encounter(omega, speed, std::numbers::pi, env.g).wave_number;
 }
 
 TEST(TimmanNewman, SubmergedSpheroidNeumannKelvinIsAntisymmetric) {
@@ -150,10 +149,7 @@ TEST(HeadingSymmetry, MirrorHeadingsGiveMirrorForces) {
   const RankineSolver solver(w.hull, grid, speed, env);
   const double beta = 150.0 * std::numbers::pi / 180.0;
   const double omega = 4.0 * std::sqrt(env.g / w.length);
-  // omega = omega0 - U k0 cos(beta) with k0 = omega0^2 / g.
-  const double c = -speed * std::cos(beta) / env.g;
-  const double omega0 = (-1.0 + std::sqrt(1.0 + 4.0 * c * omega)) / (2.0 * c);
-  const double k0 = omega0 * omega0 / env.g;
+  const double k0 = incident_wave_at_encounter(omega, speed, beta, env.g).wave_number;
   const std::array<IncidentWave, 3> waves{IncidentWave{beta, k0, 1}, IncidentWave{-beta, k0, 1},
                                           IncidentWave{std::numbers::pi, head_sea_wave_number(omega, speed), 1}};
   const auto r = solver.solve(omega, waves);

@@ -46,9 +46,7 @@ TEST(WigleySensitivityCase, DoubleBodyCoefficientsMatchTheThesisTable) {
   const freesurface::FreeSurfaceGrid grid(wl, {.upstream = 0.4, .downstream = 0.8, .side = 1.6, .panels_per_length = 30});
   const baseflow::DoubleBodyFlow db(hull, 1.0);
   const RankineSolver solver(hull, grid, double_body_samples(db, grid, speed, baseflow::MTermMethod::surface_fit), env);
-  // The head-sea wave met at omega: omega = omega0 + U omega0^2 / g.
-  const double omega0 = (-1.0 + std::sqrt(1.0 + 4.0 * speed * omega / env.g)) / (2.0 * speed / env.g);
-  const IncidentWave wave{std::numbers::pi, omega0 * omega0 / env.g, 1};
+  const IncidentWave wave = incident_wave_at_encounter(omega, speed, std::numbers::pi, env.g);
   const FrequencyResult r = solver.solve(omega, std::span(&wave, 1));
   const auto& c = r.radiation;
   const double rv = env.rho * volume;
