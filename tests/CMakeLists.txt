@@ -1,7 +1,7 @@
 # Every tests/unit/<module>/test_*.cpp and tests/validation/<case>/test_*.cpp is its own test
 # program; the folder gives the CTest label (unit / validation).
 set(SEAKEEP_ALL_LIBS seakeep_io seakeep_resistance seakeep_strip seakeep_spectra seakeep_motions seakeep_results seakeep_baseflow seakeep_freesurface seakeep_frequency seakeep_timedomain seakeep_hydrostatics
-    seakeep_mesh seakeep_hull seakeep_influence seakeep_core)
+    seakeep_mesh seakeep_hull seakeep_influence seakeep_analytic seakeep_core)
 set(SEAKEEP_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 function(seakeep_add_test_programs tier)

@@ -19,6 +19,7 @@ seakeep_module(baseflow DEPS seakeep_core seakeep_mesh seakeep_hydrostatics seak
 seakeep_module(freesurface DEPS seakeep_core seakeep_mesh seakeep_baseflow)
 seakeep_module(frequency DEPS seakeep_core seakeep_mesh seakeep_influence seakeep_baseflow seakeep_freesurface seakeep_results)
 seakeep_module(results DEPS seakeep_core)
+seakeep_module(analytic DEPS seakeep_core)
 seakeep_module(timedomain DEPS seakeep_core seakeep_mesh seakeep_influence seakeep_baseflow seakeep_freesurface)
 seakeep_module(resistance DEPS seakeep_core seakeep_hull seakeep_mesh seakeep_influence seakeep_freesurface)
 seakeep_module(motions DEPS seakeep_core seakeep_hydrostatics seakeep_results)
