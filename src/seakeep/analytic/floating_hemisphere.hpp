@@ -36,7 +36,7 @@ namespace seakeep::analytic {
 /// Truncation and quadrature of the multipole solution.
 /// The body condition has a corner at the waterline, so the expansion converges algebraically:
 /// the coefficients' error falls like N^-3 (about 8x per doubling of N, bench/results/
-/// hemisphere_multipole.txt). N = 64 leaves < 3e-7 against N = 128 for 0.1 <= Ka <= 3.
+/// hemisphere_multipole.txt). N = 64 leaves < 3e-7 against N = 256 (measured at Ka = 0.1, 1, 3).
 struct MultipoleOptions {
   int n_multipoles = 64;  ///< N, multipoles besides the wave source (heave) or wave dipole (surge), >= 0
   /// Gauss points in mu on [0, 1] for the least-squares fit, > N + 1; 0 picks 2N + 16 (more
