@@ -71,6 +71,40 @@ std::size_t intervals(double length, double h) {
   return static_cast<std::size_t>(std::max(1L, std::lround(length / h)));
 }
 
+// Interval lengths covering `length` away from the hull: uniform near h (growth 1), or
+// h growth, h growth^2, ... capped at h_max (> 0), scaled down so that they sum to `length`.
+std::vector<double> outer_intervals(double length, double h, double growth, double h_max) {
+  std::vector<double> d;
+  if (growth == 1.0) {
+    const std::size_t n = intervals(length, h);
+    d.assign(n, length / static_cast<double>(n));
+    return d;
+  }
+  double sum = 0.0, side = h;
+  while (sum < length) {
+    side = std::min(side * growth, std::max(h_max, h));
+    d.push_back(side);
+    sum += side;
+  }
+  // Drop the last one when that overshoots less than keeping it (then stretch instead of squeeze).
+  if (d.size() > 1 && sum - length > 0.5 * d.back()) {
+    sum -= d.back();
+    d.pop_back();
+  }
+  for (double& x : d) x *= length / sum;
+  return d;
+}
+
+// Appends nodes a + d0, a + d0 + d1, ... (toward +x) or a - d0, ... (toward -x; sign -1), ending
+// exactly at b.
+void append_intervals(std::vector<double>& nodes, double a, double b, const std::vector<double>& d, double sign) {
+  double x = a;
+  for (std::size_t j = 0; j < d.size(); ++j) {
+    x += sign * d[j];
+    nodes.push_back(j + 1 == d.size() ? b : x);
+  }
+}
+
 }  // namespace
 
 FreeSurfaceGrid::FreeSurfaceGrid(const Waterline& wl, const GridOptions& options, std::string name)
@@ -100,16 +134,31 @@ FreeSurfaceGrid::FreeSurfaceGrid(const Waterline& wl, const GridOptions& options
                       << ": a fractional shift leaves an O(1) error in phi_xx that does not shrink with the mesh "
                          "(equation sheet 5.3)");
 
+  SEAKEEP_REQUIRE(options.growth >= 1.0 && options.growth <= 2.0,
+                  "free_surface.growth must be in [1, 2] (ratio of successive outer panel sides), got " << options.growth);
+  SEAKEEP_REQUIRE(options.max_spacing >= 0.0 && std::isfinite(options.max_spacing),
+                  "free_surface.max_spacing must be >= 0 ship lengths, got " << options.max_spacing);
+
   const double x_aft = wl.x.front();
   const double x_fore = wl.x.back();
   ship_length_ = x_fore - x_aft;
   const double h = nominal_spacing();
+  const double h_max = options.max_spacing > 0.0 ? options.max_spacing * ship_length_ : 1e300;
 
-  // Streamwise nodes: downstream part, hull part, upstream part, each uniform.
-  x_nodes_.push_back(x_aft - options.downstream * ship_length_);
-  if (options.downstream > 0.0) append_uniform(x_nodes_, x_nodes_.back(), x_aft, intervals(options.downstream * ship_length_, h));
+  // Streamwise nodes: downstream part (built from the stern outward, then reversed), hull part,
+  // upstream part.
+  if (options.downstream > 0.0) {
+    std::vector<double> aft{x_aft};
+    append_intervals(aft, x_aft, x_aft - options.downstream * ship_length_,
+                     outer_intervals(options.downstream * ship_length_, h, options.growth, h_max), -1.0);
+    x_nodes_.assign(aft.rbegin(), aft.rend());
+  } else {
+    x_nodes_.push_back(x_aft);
+  }
   append_uniform(x_nodes_, x_aft, x_fore, intervals(ship_length_, h));
-  if (options.upstream > 0.0) append_uniform(x_nodes_, x_fore, x_fore + options.upstream * ship_length_, intervals(options.upstream * ship_length_, h));
+  if (options.upstream > 0.0)
+    append_intervals(x_nodes_, x_fore, x_fore + options.upstream * ship_length_,
+                     outer_intervals(options.upstream * ship_length_, h, options.growth, h_max), 1.0);
   n_streamwise_ = x_nodes_.size() - 1;
 
   // Transverse lines: the waterline rows end at y_band = y_max + max(waterline_rows h,
@@ -123,7 +172,9 @@ FreeSurfaceGrid::FreeSurfaceGrid(const Waterline& wl, const GridOptions& options
   SEAKEEP_REQUIRE(y_side > y_band_, "free_surface.side = " << options.side << " L = " << y_side
                                                            << " m must exceed the waterline band, y_max + waterline_rows h = "
                                                            << y_band_ << " m");
-  const std::size_t n_outer = intervals(y_side - y_band_, h);
+  std::vector<double> y_outer{y_band_};
+  append_intervals(y_outer, y_band_, y_side, outer_intervals(y_side - y_band_, h, options.growth, h_max), 1.0);
+  const std::size_t n_outer = y_outer.size() - 1;
   n_lines_ = n_waterline_rows_ + n_outer;
 
   // Node y of line boundary r (0 .. n_lines) at station x.
@@ -133,8 +184,7 @@ FreeSurfaceGrid::FreeSurfaceGrid(const Waterline& wl, const GridOptions& options
       const double t = static_cast<double>(r) / static_cast<double>(n_waterline_rows_);
       return (1.0 - t) * y_in + t * y_band_;
     }
-    const double t = static_cast<double>(r - n_waterline_rows_) / static_cast<double>(n_outer);
-    return r == n_lines_ ? y_side : y_band_ + t * (y_side - y_band_);
+    return y_outer[r - n_waterline_rows_];
   };
 
   for (std::size_t k = 0; k < n_lines_; ++k) {

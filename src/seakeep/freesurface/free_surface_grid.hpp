@@ -9,7 +9,8 @@
 /// Layout. Streamwise, the grid runs from x_aft - downstream L (stern side, index i = 0) to
 /// x_fore + upstream L (i = n_streamwise - 1); the hull part [x_aft, x_fore] has exactly
 /// round(panels_per_length) panels and the two outer parts their own uniform spacing as close as
-/// possible to h = L / panels_per_length (mild stretching only, §5.3). Transversely (grid line
+/// possible to h = L / panels_per_length (mild stretching only, §5.3), or, with growth > 1,
+/// sides growing geometrically away from the hull (capped at max_spacing L), scaled to fit. Transversely (grid line
 /// k = 0 at the hull), the first n_waterline_rows lines follow the waterline: their nodes blend
 /// linearly from the waterline y_wl(x) (0 outside the hull) to the straight line y = y_band; the
 /// remaining lines are straight, up to y = side L. Every panel is a quadrilateral whose corners
@@ -73,6 +74,14 @@ struct GridOptions {
   double panels_per_length = 30.0;   ///< streamwise panels per ship length, >= 1
   int waterline_rows = 4;            ///< extra lines following the waterline beyond its widest point (at least; see min_band_clearance), >= 1
   double collocation_shift = recommended_collocation_shift;  ///< 0 or 1 panel lengths, upstream (+x)
+  /// Ratio of successive panel sides in the outer parts (upstream, downstream, beyond the
+  /// waterline band), growing away from the hull from the nominal spacing h; 1 keeps them uniform.
+  /// For long waves at low frequency the grid must reach far (the beach is a wavelength wide)
+  /// while the hull needs h: a graded grid does both with few panels. >= 1.
+  double growth = 1.0;
+  /// Cap of the graded panel side, in ship lengths (0: none). Used with growth > 1 to keep the
+  /// outer panels below a fraction of the wavelength. >= 0.
+  double max_spacing = 0.0;
 };
 
 class FreeSurfaceGrid {

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <ostream>
 
 namespace seakeep::frequency {
@@ -143,17 +144,27 @@ BaseFlowSamples double_body_samples(const baseflow::DoubleBodyFlow& flow, const 
   return out;
 }
 
+double beach_width_at(const RadiationCondition& condition, double omega, double speed, double g) {
+  SEAKEEP_REQUIRE(omega > 0.0 && speed >= 0.0, "beach width needs omega > 0 and U >= 0, got " << omega << " rad/s, "
+                                                                                             << speed << " m/s");
+  const double k = speed > 0.0 ? freesurface::downstream_wavenumbers(omega, speed, g).first : omega * omega / g;
+  return condition.beach_width * 2.0 * std::numbers::pi / k;
+}
+
 RankineSolver::RankineSolver(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid, double speed,
-                             Environment environment, Vec3 reference_point, ForceForm force_form)
+                             Environment environment, Vec3 reference_point, ForceForm force_form,
+                             RadiationCondition radiation_condition)
     : RankineSolver(hull, grid, neumann_kelvin_samples(hull, grid, speed, reference_point), environment,
-                    reference_point, force_form) {}
+                    reference_point, force_form, radiation_condition) {}
 
 RankineSolver::RankineSolver(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid,
-                             BaseFlowSamples flow, Environment environment, Vec3 reference_point, ForceForm force_form)
+                             BaseFlowSamples flow, Environment environment, Vec3 reference_point, ForceForm force_form,
+                             RadiationCondition radiation_condition)
     : n_hull_(hull.n_panels()),
       n_fs_(grid.n_panels()),
       collocation_shift_(grid.options().collocation_shift),
       force_form_(force_form),
+      radiation_condition_(radiation_condition),
       env_(environment),
       flow_(std::move(flow)) {
   SEAKEEP_REQUIRE(hull.has_port_starboard_symmetry(),
@@ -166,6 +177,17 @@ RankineSolver::RankineSolver(const mesh::PanelMesh& hull, const freesurface::Fre
   SEAKEEP_REQUIRE(flow_.surface.size() == n_fs_ + grid.n_lines(),
                   "base flow samples: " << flow_.surface.size() << " free-surface points, expected "
                                         << n_fs_ + grid.n_lines() << " (surface_points of the grid)");
+  if (radiation_condition_.kind == RadiationConditionKind::beach) {
+    SEAKEEP_REQUIRE(collocation_shift_ == 0.0, "the beach radiation condition collocates at the panel centroids: "
+                                               "build the grid with collocation_shift = 0, got "
+                                                   << collocation_shift_);
+    SEAKEEP_REQUIRE(radiation_condition_.beach_width > 0.0 && radiation_condition_.beach_strength > 0.0 &&
+                        std::isfinite(radiation_condition_.beach_width) &&
+                        std::isfinite(radiation_condition_.beach_strength),
+                    "beach width (wavelengths) and strength (nu_max / omega) must be > 0, got "
+                        << radiation_condition_.beach_width << " and " << radiation_condition_.beach_strength);
+    beach_ = freesurface::beach_geometry(grid);
+  }
   const auto t0 = Clock::now();
   build(hull, grid, reference_point);
   build_seconds_ = seconds_since(t0);
@@ -185,7 +207,11 @@ void RankineSolver::build(const mesh::PanelMesh& hull, const freesurface::FreeSu
       row_point_[p] = up ? *up : n_fs_ + p / grid.n_streamwise();
     }
   }
-  for (const auto& f : flow_.surface) lateral_flow_ = lateral_flow_ || f.v != 0.0 || f.dy_w2 != 0.0;
+  bool streaming = false;  // u != 0 somewhere: the x-derivative blocks are needed
+  for (const auto& f : flow_.surface) {
+    lateral_flow_ = lateral_flow_ || f.v != 0.0 || f.dy_w2 != 0.0;
+    streaming = streaming || f.u != 0.0 || f.dx_w2 != 0.0;
+  }
 
   const auto n = static_cast<Eigen::Index>(n_hull_);
   normals_.resize(n, 6);
@@ -214,7 +240,7 @@ void RankineSolver::build(const mesh::PanelMesh& hull, const freesurface::FreeSu
     on_hull.side = influence::PlaneSide::positive;  // fluid side of the hull panels (§5.1)
     on_hull.target_normals = hull_normal_vectors_;
     influence::AssemblyOptions on_fs;
-    on_fs.blocks.gradient = true;
+    on_fs.blocks.gradient = streaming || lateral_flow_;  // at zero speed the rows need K0 and K1z only
     on_fs.images.y = reflections[q];
     on_fs.side = influence::PlaneSide::negative;  // z = 0-: phi_z = -sigma/2 on the own panel
     {
@@ -229,7 +255,7 @@ void RankineSolver::build(const mesh::PanelMesh& hull, const freesurface::FreeSu
     p.fs_k0 = columns(fb.k0, ff.k0);
     p.fs_k1x = columns(fb.k1[0], ff.k1[0]);
     p.fs_k1z = columns(fb.k1[2], ff.k1[2]);
-    p.fs_k2xx = columns(fb.k2[xx], ff.k2[xx]);
+    if (streaming || lateral_flow_) p.fs_k2xx = columns(fb.k2[xx], ff.k2[xx]);
     if (lateral_flow_) {
       p.fs_k1y = columns(fb.k1[1], ff.k1[1]);
       p.fs_k2xy = columns(fb.k2[xy], ff.k2[xy]);
@@ -238,7 +264,8 @@ void RankineSolver::build(const mesh::PanelMesh& hull, const freesurface::FreeSu
   }
 }
 
-RankineSolver::MatrixXc RankineSolver::system(const Parity& p, SurfaceCondition condition, double omega) const {
+RankineSolver::MatrixXc RankineSolver::system(const Parity& p, SurfaceCondition condition, double omega,
+                                              const Eigen::VectorXd& nu) const {
   const auto nb = static_cast<Eigen::Index>(n_hull_);
   const auto nf = static_cast<Eigen::Index>(n_fs_);
   const Eigen::Index n = nb + nf;
@@ -251,15 +278,18 @@ RankineSolver::MatrixXc RankineSolver::system(const Parity& p, SurfaceCondition 
     switch (condition) {
       case SurfaceCondition::rigid_lid: coefficient(r, z) = 1.0; break;
       case SurfaceCondition::infinite_frequency: coefficient(r, zero) = 1.0; break;
-      case SurfaceCondition::linearized:
+      case SurfaceCondition::linearized: {
+        // The beach replaces i omega by i omega + nu (beach.hpp); nu = 0 outside it.
+        const Complex s = nu.size() == 0 ? i_omega : i_omega + nu(r);
         coefficient(r, z) = env_.g;
-        coefficient(r, zero) = -omega * omega - i_omega * f.phi_zz;
-        coefficient(r, x) = (2.0 * i_omega - f.phi_zz) * f.u + f.dx_w2;
-        coefficient(r, y) = (2.0 * i_omega - f.phi_zz) * f.v + f.dy_w2;
+        coefficient(r, zero) = s * s - s * f.phi_zz;
+        coefficient(r, x) = (2.0 * s - f.phi_zz) * f.u + f.dx_w2;
+        coefficient(r, y) = (2.0 * s - f.phi_zz) * f.v + f.dy_w2;
         coefficient(r, xx) = f.u * f.u;
         coefficient(r, xy) = 2.0 * f.u * f.v;
         coefficient(r, yy) = f.v * f.v;
         break;
+      }
     }
   }
   const std::array<const Eigen::MatrixXd*, n_blocks> blocks{&p.fs_k1z, &p.fs_k0, &p.fs_k1x, &p.fs_k1y,
@@ -310,8 +340,21 @@ RankineSolver::MatrixXc RankineSolver::force(const Parity& p, const MatrixXc& si
 }
 
 FrequencyResult RankineSolver::solve(double omega, std::span<const IncidentWave> waves, bool with_elevation) const {
-  freesurface::require_supercritical(omega, flow_.speed, env_.g);
   const double speed = flow_.speed;
+  Eigen::VectorXd nu;  // beach damping per free-surface row (shift 0: row r is panel r)
+  if (radiation_condition_.kind == RadiationConditionKind::beach) {
+    SEAKEEP_REQUIRE(omega > 0.0 && std::isfinite(omega), "encounter frequency must be > 0, got " << omega << " rad/s");
+    const double width = beach_width_at(radiation_condition_, omega, speed, env_.g);
+    try {
+      nu = freesurface::beach_profile(beach_, width, radiation_condition_.beach_strength * omega);
+    } catch (const InputError& e) {
+      throw InputError("at omega = " + std::to_string(omega) + " rad/s the beach of " +
+                       std::to_string(radiation_condition_.beach_width) + " wavelengths (" + std::to_string(width) +
+                       " m) does not fit the free-surface grid: " + e.what());
+    }
+  } else {
+    freesurface::require_supercritical(omega, speed, env_.g);
+  }
   for (const auto& wave : waves) {
     const double omega0 = std::sqrt(env_.g * wave.wave_number);
     const double omega_e = omega0 - speed * wave.wave_number * std::cos(wave.heading);
@@ -375,7 +418,7 @@ FrequencyResult RankineSolver::solve(double omega, std::span<const IncidentWave>
 
   for (const Parity& p : parity_) {
     auto t0 = Clock::now();
-    MatrixXc a = system(p, SurfaceCondition::linearized, omega);
+    MatrixXc a = system(p, SurfaceCondition::linearized, omega, nu);
     MatrixXc b = MatrixXc::Zero(nb + nf, 3 + nw);
     for (Eigen::Index c = 0; c < 3; ++c) {
       const auto j = p.modes[static_cast<std::size_t>(c)];

@@ -29,6 +29,7 @@
 #pragma once
 
 #include "seakeep/core/environment.hpp"
+#include "seakeep/freesurface/beach.hpp"
 #include "seakeep/freesurface/free_surface_flow.hpp"
 #include "seakeep/freesurface/free_surface_grid.hpp"
 #include "seakeep/mesh/panel_mesh.hpp"
@@ -60,6 +61,31 @@ enum class SurfaceCondition {
   rigid_lid,           ///< phi_z = 0: the omega -> 0 limit at U = 0
   infinite_frequency,  ///< phi = 0: the omega -> infinity limit at any U
 };
+
+/// How the free-surface rows make the waves leave the grid (docs/theory/zero-speed.md).
+enum class RadiationConditionKind {
+  /// The thesis's: collocation points shifted one panel upstream (grid collocation_shift = 1).
+  /// Needs tau = omega U / g > 1/4 + tau_margin: no wave may run ahead of the ship.
+  shifted_collocation,
+  /// Collocation at the centroids (grid collocation_shift = 0) and a numerical beach on the
+  /// outer grid (freesurface/beach.hpp): i omega -> i omega + nu(x) in the free-surface rows,
+  /// (i omega + nu - U d/dx)^2 phi + g phi_z = 0, for the radiated and the scattered waves (the
+  /// incident wave is not damped). Any tau >= 0, zero speed included.
+  beach,
+};
+
+/// The radiation condition and, for the beach, its zone: width in the longest generated
+/// wavelength (2 pi g / omega^2 at U = 0, the long downstream wave 2 pi / k1 at U > 0) and peak
+/// nu_max = strength omega. A wave crossing the quadratic zone of width W = lambda once is damped
+/// by about exp(-(4 pi / 3) strength) (1.5 % at strength 1).
+struct RadiationCondition {
+  RadiationConditionKind kind = RadiationConditionKind::shifted_collocation;
+  double beach_width = 1.0;     ///< [longest wavelengths], > 0
+  double beach_strength = 1.0;  ///< nu_max / omega [-], > 0
+};
+
+/// The beach's zone width [m] at encounter frequency omega [rad/s] and speed U [m/s] >= 0.
+[[nodiscard]] double beach_width_at(const RadiationCondition& condition, double omega, double speed, double g);
 
 /// How T_kj and X_k are integrated over the hull.
 enum class ForceForm {
@@ -143,19 +169,22 @@ class RankineSolver {
   /// for the free-surface rows.
   /// @throws InputError for a hull without port/starboard symmetry, a negative speed, or
   ///         samples whose sizes do not match the hull and grid.
+  /// The radiation condition must match the grid: shifted_collocation a grid shifted by one
+  /// panel, beach a grid collocated at its centroids (InputError otherwise).
   RankineSolver(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid, BaseFlowSamples flow,
                 Environment environment = {}, Vec3 reference_point = Vec3::Zero(),
-                ForceForm force_form = ForceForm::pressure);
+                ForceForm force_form = ForceForm::pressure, RadiationCondition radiation_condition = {});
 
   /// The Neumann-Kelvin solver at speed U [m/s] >= 0.
   RankineSolver(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid, double speed,
                 Environment environment = {}, Vec3 reference_point = Vec3::Zero(),
-                ForceForm force_form = ForceForm::pressure);
+                ForceForm force_form = ForceForm::pressure, RadiationCondition radiation_condition = {});
 
   /// Radiation and diffraction at encounter frequency omega [rad/s], one LU per parity.
   /// Each wave must have this encounter frequency: |omega0 - U k0 cos beta| = omega within 1e-9.
-  /// @throws InputError unless U > 0 and tau = omega U / g > 1/4 + tau_margin (freesurface), or
-  ///         for a wave of another encounter frequency.
+  /// @throws InputError for shifted_collocation unless U > 0 and tau = omega U / g > 1/4 +
+  ///         tau_margin (freesurface); for the beach when its zone does not fit the grid; for a
+  ///         wave of another encounter frequency.
   [[nodiscard]] FrequencyResult solve(double omega, std::span<const IncidentWave> waves = {},
                                       bool with_elevation = false) const;
 
@@ -183,6 +212,7 @@ class RankineSolver {
   [[nodiscard]] std::size_t n_hull() const { return n_hull_; }
   [[nodiscard]] std::size_t n_free_surface() const { return n_fs_; }
   [[nodiscard]] double speed() const { return flow_.speed; }
+  [[nodiscard]] const RadiationCondition& radiation_condition() const { return radiation_condition_; }
   /// Wall-clock seconds spent building the influence blocks (constructor).
   [[nodiscard]] double build_seconds() const { return build_seconds_; }
 
@@ -200,7 +230,9 @@ class RankineSolver {
     Eigen::MatrixXd fs_k0, fs_k1x, fs_k1y, fs_k1z, fs_k2xx, fs_k2xy, fs_k2yy;
   };
   void build(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid, const Vec3& reference_point);
-  [[nodiscard]] MatrixXc system(const Parity& p, SurfaceCondition condition, double omega) const;
+  // nu: the beach damping of each free-surface row (empty: none).
+  [[nodiscard]] MatrixXc system(const Parity& p, SurfaceCondition condition, double omega,
+                                const Eigen::VectorXd& nu = {}) const;
   [[nodiscard]] MatrixXc hull_integral(const Parity& p, const MatrixXc& f, const MatrixXc& w) const;
   // rho int (i omega phi + W . grad phi) n_k dS (or Tuck's form) for the parity's modes, per column of sigma.
   [[nodiscard]] MatrixXc force(const Parity& p, const MatrixXc& sigma, double omega) const;
@@ -211,6 +243,8 @@ class RankineSolver {
   double collocation_shift_ = 0.0;
   bool lateral_flow_ = false;           // v != 0 somewhere on z = 0 (double body)
   ForceForm force_form_ = ForceForm::pressure;
+  RadiationCondition radiation_condition_;
+  freesurface::BeachGeometry beach_;   // where the beach can lie (beach only)
   Environment env_;
   BaseFlowSamples flow_;
   std::vector<Vec3> hull_points_, hull_normal_vectors_, surface_points_;

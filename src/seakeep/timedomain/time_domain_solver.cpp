@@ -63,7 +63,7 @@ TimeDomainSolver::TimeDomainSolver(const mesh::PanelMesh& hull, const freesurfac
   const bool even = parity == influence::YReflection::even;
   modes_ = even ? std::array<int, 3>{0, 2, 4} : std::array<int, 3>{1, 3, 5};
   parity_sign_ = even ? 1.0 : -1.0;
-  nu_ = beach_damping(grid, options.beach, env_.g);
+  nu_ = freesurface::beach_damping(grid, options.beach, env_.g);
   if (derivatives_ == SurfaceDerivatives::finite_difference) {
     dx_ = freesurface::x_derivative(grid, parity_sign_, &beside_hull_);
     interior_ = Eigen::VectorXd::Ones(static_cast<Eigen::Index>(n_fs_));

@@ -34,7 +34,7 @@
 #include "seakeep/freesurface/surface_differences.hpp"
 #include "seakeep/influence/image_sets.hpp"
 #include "seakeep/mesh/panel_mesh.hpp"
-#include "seakeep/timedomain/beach.hpp"
+#include "seakeep/freesurface/beach.hpp"
 #include "seakeep/timedomain/histories.hpp"
 
 #include <Eigen/Core>
@@ -81,7 +81,7 @@ enum class SurfaceDerivatives {
 };
 
 struct SolverOptions {
-  BeachOptions beach;
+  freesurface::BeachOptions beach;
   SurfaceDerivatives derivatives = SurfaceDerivatives::finite_difference;
 };
 

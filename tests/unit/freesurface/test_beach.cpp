@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: The seakeep authors
 
-#include "seakeep/timedomain/beach.hpp"
+#include "seakeep/freesurface/beach.hpp"
 
 #include "seakeep/core/error.hpp"
 #include "seakeep/hull/wigley.hpp"
@@ -11,7 +11,7 @@
 
 #include <cmath>
 
-namespace seakeep::timedomain {
+namespace seakeep::freesurface {
 namespace {
 
 TEST(Beach, QuadraticRampFromTheInnerEdgeToTheBoundary) {
@@ -43,4 +43,4 @@ TEST(Beach, QuadraticRampFromTheInnerEdgeToTheBoundary) {
 }
 
 }  // namespace
-}  // namespace seakeep::timedomain
+}  // namespace seakeep::freesurface

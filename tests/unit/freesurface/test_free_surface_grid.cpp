@@ -168,6 +168,46 @@ TEST(FreeSurfaceGrid, ZeroShiftCollocatesAtTheCentroids) {
   }
 }
 
+TEST(FreeSurfaceGrid, GradedOuterPartsGrowAwayFromTheHullUpToTheCap) {
+  const Waterline wl = waterline_of(small_wigley());
+  GridOptions opt = small_options();
+  opt.upstream = 3.0;
+  opt.downstream = 3.0;
+  opt.side = 3.0;
+  opt.growth = 1.25;
+  opt.max_spacing = 0.5;  // 6 nominal spacings
+  const FreeSurfaceGrid grid(wl, opt);
+  const auto& x = grid.x_nodes();
+  const double length = grid.ship_length();
+  const double h = grid.nominal_spacing();
+  EXPECT_NEAR(x.front(), wl.x.front() - 3.0 * length, 1e-12 * length);
+  EXPECT_NEAR(x.back(), wl.x.back() + 3.0 * length, 1e-12 * length);
+  // Upstream of the bow: sides grow by at most the ratio (the fit scales them all by one factor,
+  // within 10 %) and never exceed the cap; far fewer panels than the uniform 36 per part.
+  std::size_t bow = 0;
+  while (x[bow] < wl.x.back() - 1e-12) ++bow;
+  double previous = h;
+  std::size_t upstream_panels = 0;
+  for (std::size_t i = bow; i + 1 < x.size(); ++i, ++upstream_panels) {
+    const double side = x[i + 1] - x[i];
+    EXPECT_LE(side, 1.25 * previous * (1.0 + 1e-9) + 1e-12);
+    EXPECT_LE(side, 0.5 * length * 1.1);
+    previous = side;
+  }
+  EXPECT_LT(upstream_panels, 15u);
+  EXPECT_NEAR(previous, 0.5 * length, 0.02 * length);  // reached the cap
+  // The downstream part mirrors it; the side lines grow the same way.
+  EXPECT_NEAR(x[1] - x[0], previous, 1e-9 * length);
+  // The fit stretches by at most half the last side over the part (here 6 %).
+  EXPECT_LE(grid.largest_panel_side(), 0.5 * length * 1.1);
+  // growth outside [1, 2] and a negative cap are refused.
+  opt.growth = 0.9;
+  EXPECT_THROW(FreeSurfaceGrid(wl, opt), InputError);
+  opt.growth = 1.2;
+  opt.max_spacing = -1.0;
+  EXPECT_THROW(FreeSurfaceGrid(wl, opt), InputError);
+}
+
 TEST(FreeSurfaceGrid, RefusesFractionalShiftsAndBadExtents) {
   const Waterline wl = waterline_of(small_wigley());
   GridOptions opt = small_options();

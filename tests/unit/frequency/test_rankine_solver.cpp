@@ -74,6 +74,51 @@ TEST(RankineSolver, StopsWhereTheShiftedConditionDoesNotHold) {
   EXPECT_THROW(RankineSolver(full, coarse_grid(s.hull), speed), InputError);
 }
 
+freesurface::FreeSurfaceGrid beach_grid(const mesh::PanelMesh& hull) {
+  return freesurface::FreeSurfaceGrid(freesurface::waterline_of(hull), {.upstream = 1.2,
+                                                                         .downstream = 1.2,
+                                                                         .side = 1.4,
+                                                                         .panels_per_length = 10,
+                                                                         .waterline_rows = 1,
+                                                                         .collocation_shift = 0.0,
+                                                                         .growth = 1.15,
+                                                                         .max_spacing = 0.2});
+}
+
+constexpr RadiationCondition beach{RadiationConditionKind::beach, 1.0, 1.0};
+
+TEST(RankineSolver, BeachSolvesZeroSpeedAndLowTau) {
+  // At zero speed (and at tau < 1/4, where the shifted condition stops) the beach gives finite
+  // coefficients with positive damping; at U = 0 the hull-symmetric problem has A = A^T and
+  // B = B^T exactly in the continuum (§7), here to the discretization (surge-pitch 10 % on this
+  // coarse mesh: a smoke test; tests/validation/zero_speed checks the identities on fine meshes).
+  const HullCase s = small_wigley();
+  const double omega = 3.0 * std::sqrt(g / s.length);  // lambda = 0.7 L
+  const RankineSolver still(s.hull, beach_grid(s.hull), 0.0, Environment{}, Vec3::Zero(), ForceForm::pressure, beach);
+  const auto c = still.radiation(omega);
+  ASSERT_TRUE(c.added_mass.allFinite() && c.damping.allFinite());
+  for (int k : {0, 1, 2, 3, 5}) EXPECT_GT(c.damping(k, k), 0.0) << "mode " << k + 1 << " radiates";
+  EXPECT_GT(c.added_mass(2, 2), 0.0);
+  EXPECT_NEAR(c.added_mass(0, 4), c.added_mass(4, 0), 0.1 * std::abs(c.added_mass(4, 0)));
+  const double speed = 0.05 * std::sqrt(g * s.length);  // Fr 0.05: tau = 3 * 0.05 = 0.15
+  const RankineSolver slow(s.hull, beach_grid(s.hull), speed, Environment{}, Vec3::Zero(), ForceForm::pressure, beach);
+  EXPECT_LT(omega * speed / g, 0.25);
+  const auto d = slow.radiation(omega);
+  ASSERT_TRUE(d.added_mass.allFinite() && d.damping.allFinite());
+  EXPECT_GT(d.damping(2, 2), 0.0);
+}
+
+TEST(RankineSolver, BeachNeedsAnUnshiftedGridWideEnoughForTheZone) {
+  const HullCase s = small_wigley();
+  EXPECT_THROW(RankineSolver(s.hull, coarse_grid(s.hull), 0.0, Environment{}, Vec3::Zero(), ForceForm::pressure, beach),
+               InputError);
+  const RankineSolver shifted(s.hull, coarse_grid(s.hull), 0.0, Environment{});
+  EXPECT_THROW((void)shifted.radiation(3.0 * std::sqrt(g / s.length)), InputError);  // U = 0 needs the beach
+  const RankineSolver still(s.hull, beach_grid(s.hull), 0.0, Environment{}, Vec3::Zero(), ForceForm::pressure, beach);
+  // omega sqrt(L/g) = 1: lambda = 6.3 L, a beach of 6.3 L does not fit a grid 1.2 L wide.
+  EXPECT_THROW((void)still.radiation(1.0 * std::sqrt(g / s.length)), InputError);
+}
+
 TEST(RankineSolver, InfiniteFrequencyAddedMassIsSymmetricAtSpeed) {
   // §7: A(omega -> inf) is symmetric at any U (the m_j part falls off as 1/omega^2); with the
   // fore-aft symmetric Wigley about O = midship, A35 = A53 = 0 there. Discretely both hold only

@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: The seakeep authors
+
+#include "seakeep/frequency/beach_grid.hpp"
+
+#include "seakeep/core/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace seakeep::frequency {
+
+GeneratedWavelengths generated_wavelengths(double omega, double speed, double g) {
+  SEAKEEP_REQUIRE(omega > 0.0 && speed >= 0.0 && g > 0.0,
+                  "wavelengths need omega > 0, U >= 0, g > 0, got " << omega << " rad/s, " << speed << " m/s, " << g);
+  constexpr double two_pi = 2.0 * std::numbers::pi;
+  if (speed == 0.0) {
+    const double lambda = two_pi * g / (omega * omega);
+    return {lambda, lambda};
+  }
+  const auto [k1, k2] = freesurface::downstream_wavenumbers(omega, speed, g);
+  return {two_pi / k2, two_pi / k1};
+}
+
+freesurface::GridOptions beach_grid_options(const freesurface::Waterline& waterline, double omega, double speed,
+                                            double g, const RadiationCondition& condition,
+                                            const BeachGridSettings& s) {
+  SEAKEEP_REQUIRE(waterline.x.size() >= 2 && waterline.x.back() > waterline.x.front(),
+                  "beach grid: the waterline needs two stations or more");
+  SEAKEEP_REQUIRE(s.panels_per_length >= 1.0, "beach grid: panels_per_length must be >= 1, got " << s.panels_per_length);
+  SEAKEEP_REQUIRE(s.panels_per_wavelength >= 4.0,
+                  "beach grid: panels_per_wavelength must be >= 4, got " << s.panels_per_wavelength);
+  SEAKEEP_REQUIRE(s.margin >= 0.0 && s.min_margin_lengths >= 0.0,
+                  "beach grid: margins must be >= 0, got " << s.margin << " wavelengths and " << s.min_margin_lengths << " L");
+  const double length = waterline.x.back() - waterline.x.front();
+  const GeneratedWavelengths lambda = generated_wavelengths(omega, speed, g);
+  const double h = std::min(length / s.panels_per_length, lambda.shortest / s.panels_per_wavelength);
+  const double h_max = speed == 0.0 ? std::max(h, lambda.shortest / s.panels_per_wavelength) : h;
+  const double width = beach_width_at(condition, omega, speed, g);
+  const double margin = std::max(s.margin * lambda.longest, s.min_margin_lengths * length);
+  // The band ends at y_max + max(rows h, 0.2 L) (free_surface_grid.hpp); the side adds the margin
+  // and the beach to it, plus one outer panel of slack so the zone stays clear of the band.
+  const double y_max = *std::max_element(waterline.y.begin(), waterline.y.end());
+  const double band = y_max + std::max(s.waterline_rows * h, freesurface::min_band_clearance * length);
+  freesurface::GridOptions o;
+  o.upstream = (margin + width) / length;
+  o.downstream = o.upstream;
+  o.side = (band + margin + width + h_max) / length;
+  o.panels_per_length = length / h;
+  o.waterline_rows = s.waterline_rows;
+  o.collocation_shift = 0.0;
+  o.growth = s.growth;
+  o.max_spacing = h_max / length;
+  return o;
+}
+
+}  // namespace seakeep::frequency

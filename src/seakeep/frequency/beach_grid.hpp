@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: The seakeep authors
+
+/// @file
+/// The free-surface grid of the beach radiation condition at one encounter frequency
+/// (docs/theory/zero-speed.md): the wavelengths set the extent and the outer spacing, so each
+/// frequency gets its own grid. Around the hull the spacing is the hull's, h = min(L /
+/// panels_per_length, lambda_short / panels_per_wavelength); away from it the panels grow by
+/// `growth` per panel up to lambda_short / panels_per_wavelength at zero speed (the ring wave is
+/// the only one) and stay at h at forward speed (the short downstream wave 2 pi / k2 runs
+/// everywhere behind the ship). Beyond the waterline band an undamped margin of `margin`
+/// longest wavelengths (at least min_margin_lengths L) separates the hull from the beach, whose
+/// width is the condition's beach_width longest wavelengths.
+
+#pragma once
+
+#include "seakeep/freesurface/free_surface_grid.hpp"
+#include "seakeep/frequency/rankine_solver.hpp"
+
+namespace seakeep::frequency {
+
+struct BeachGridSettings {
+  double panels_per_length = 20.0;      ///< streamwise panels per ship length at the hull (at least), >= 1
+  double panels_per_wavelength = 10.0;  ///< panels per shortest generated wavelength (largest side), >= 4
+  double margin = 0.5;                  ///< undamped distance from the band to the beach [longest wavelengths], >= 0
+  double min_margin_lengths = 0.5;      ///< ... but at least this many ship lengths, >= 0
+  double growth = 1.1;                  ///< ratio of successive outer panel sides, in [1, 2]
+  int waterline_rows = 4;               ///< as GridOptions
+};
+
+/// Shortest and longest wavelength generated at encounter frequency omega [rad/s] > 0 and speed
+/// U [m/s] >= 0 [m]: 2 pi g / omega^2 for both at U = 0; 2 pi / k2 and 2 pi / k1 (head-on
+/// downstream waves, freesurface::downstream_wavenumbers) at U > 0.
+struct GeneratedWavelengths {
+  double shortest = 0.0;
+  double longest = 0.0;
+};
+[[nodiscard]] GeneratedWavelengths generated_wavelengths(double omega, double speed, double g);
+
+/// Grid options (collocation_shift 0) for the beach at encounter frequency omega [rad/s], speed
+/// U [m/s] around `waterline` (ship length L = its x extent).
+/// @throws InputError for invalid settings, naming the value.
+[[nodiscard]] freesurface::GridOptions beach_grid_options(const freesurface::Waterline& waterline, double omega,
+                                                          double speed, double g, const RadiationCondition& condition,
+                                                          const BeachGridSettings& settings);
+
+}  // namespace seakeep::frequency
