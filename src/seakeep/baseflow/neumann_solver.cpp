@@ -3,17 +3,7 @@
 
 #include "seakeep/baseflow/neumann_solver.hpp"
 
-#include "seakeep/mesh/panel_quadrature.hpp"
-
-#include <algorithm>
-
 namespace seakeep::baseflow {
-
-namespace {
-// Panels whose quadrature points are assembled together: bounds the temporary blocks to
-// 12 x chunk x n_panels doubles each.
-constexpr std::size_t panels_per_chunk = 256;
-}  // namespace
 
 NeumannSolver::Rows NeumannSolver::assemble(const mesh::PanelMesh& mesh, const influence::ImageOptions& images,
                                             Collocation collocation) {
@@ -21,7 +11,6 @@ NeumannSolver::Rows NeumannSolver::assemble(const mesh::PanelMesh& mesh, const i
   o.blocks = {.potential = true, .velocity = false, .gradient = false, .normal_velocity = true};
   o.images = images;
   o.side = influence::PlaneSide::positive;
-  const auto n = static_cast<Eigen::Index>(mesh.n_panels());
   if (collocation == Collocation::centroid) {
     const auto centroids = influence::panel_centroids(mesh);
     const auto normals = influence::panel_normals(mesh);
@@ -29,27 +18,8 @@ NeumannSolver::Rows NeumannSolver::assemble(const mesh::PanelMesh& mesh, const i
     auto b = influence::assemble_influence_blocks(centroids, mesh, o);
     return {std::move(b.k0), std::move(b.kn)};
   }
-  Rows rows{Eigen::MatrixXd::Zero(n, n), Eigen::MatrixXd::Zero(n, n)};
-  for (std::size_t first = 0; first < mesh.n_panels(); first += panels_per_chunk) {
-    const std::size_t last = std::min(mesh.n_panels(), first + panels_per_chunk);
-    std::vector<mesh::Vec3> points, normals;
-    std::vector<double> weights;
-    std::vector<Eigen::Index> owner;
-    for (std::size_t i = first; i < last; ++i)
-      for (const auto& q : mesh::panel_quadrature(mesh.panel(i))) {
-        points.push_back(q.point);
-        normals.push_back(mesh.panel(i).normal());
-        weights.push_back(q.weight);
-        owner.push_back(static_cast<Eigen::Index>(i));
-      }
-    o.target_normals = normals;
-    const auto b = influence::assemble_influence_blocks(points, mesh, o);
-    for (std::size_t r = 0; r < points.size(); ++r) {
-      rows.k0.row(owner[r]) += weights[r] * b.k0.row(static_cast<Eigen::Index>(r));
-      rows.kn.row(owner[r]) += weights[r] * b.kn.row(static_cast<Eigen::Index>(r));
-    }
-  }
-  return rows;
+  auto b = influence::assemble_panel_averaged_blocks(mesh, mesh, o);
+  return {std::move(b.k0), std::move(b.kn)};
 }
 
 NeumannSolver::NeumannSolver(const mesh::PanelMesh& mesh, influence::ImageOptions images, Collocation collocation)

@@ -153,18 +153,19 @@ double beach_width_at(const RadiationCondition& condition, double omega, double 
 
 RankineSolver::RankineSolver(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid, double speed,
                              Environment environment, Vec3 reference_point, ForceForm force_form,
-                             RadiationCondition radiation_condition)
+                             RadiationCondition radiation_condition, HullCollocation hull_collocation)
     : RankineSolver(hull, grid, neumann_kelvin_samples(hull, grid, speed, reference_point), environment,
-                    reference_point, force_form, radiation_condition) {}
+                    reference_point, force_form, radiation_condition, hull_collocation) {}
 
 RankineSolver::RankineSolver(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid,
                              BaseFlowSamples flow, Environment environment, Vec3 reference_point, ForceForm force_form,
-                             RadiationCondition radiation_condition)
+                             RadiationCondition radiation_condition, HullCollocation hull_collocation)
     : n_hull_(hull.n_panels()),
       n_fs_(grid.n_panels()),
       collocation_shift_(grid.options().collocation_shift),
       force_form_(force_form),
       radiation_condition_(radiation_condition),
+      hull_collocation_(hull_collocation),
       env_(environment),
       flow_(std::move(flow)) {
   SEAKEEP_REQUIRE(hull.has_port_starboard_symmetry(),
@@ -195,6 +196,8 @@ RankineSolver::RankineSolver(const mesh::PanelMesh& hull, const freesurface::Fre
 
 void RankineSolver::build(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid,
                           const Vec3& reference_point) {
+  hull_mesh_ = hull;
+  surface_mesh_ = grid.mesh();
   hull_points_ = influence::panel_centroids(hull);
   hull_normal_vectors_ = influence::panel_normals(hull);
   surface_points_ = surface_points(grid);
@@ -244,8 +247,11 @@ void RankineSolver::build(const mesh::PanelMesh& hull, const freesurface::FreeSu
     on_fs.images.y = reflections[q];
     on_fs.side = influence::PlaneSide::negative;  // z = 0-: phi_z = -sigma/2 on the own panel
     {
-      const auto hb = influence::assemble_influence_blocks(hull_points_, hull, on_hull);
-      const auto hf = influence::assemble_influence_blocks(hull_points_, grid.mesh(), on_hull);
+      const bool average = hull_collocation_ == HullCollocation::panel_average;
+      const auto hb = average ? influence::assemble_panel_averaged_blocks(hull, hull, on_hull)
+                              : influence::assemble_influence_blocks(hull_points_, hull, on_hull);
+      const auto hf = average ? influence::assemble_panel_averaged_blocks(hull, grid.mesh(), on_hull)
+                              : influence::assemble_influence_blocks(hull_points_, grid.mesh(), on_hull);
       p.hull_kn = columns(hb.kn, hf.kn);
       p.hull_k0 = columns(hb.k0, hf.k0);
       for (std::size_t a = 0; a < 3; ++a) p.hull_k1[a] = columns(hb.k1[a], hf.k1[a]);
@@ -339,22 +345,47 @@ RankineSolver::MatrixXc RankineSolver::force(const Parity& p, const MatrixXc& si
   return hull_integral(p, pressure, normals_.cast<Complex>());
 }
 
-FrequencyResult RankineSolver::solve(double omega, std::span<const IncidentWave> waves, bool with_elevation) const {
-  const double speed = flow_.speed;
-  Eigen::VectorXd nu;  // beach damping per free-surface row (shift 0: row r is panel r)
-  if (radiation_condition_.kind == RadiationConditionKind::beach) {
-    SEAKEEP_REQUIRE(omega > 0.0 && std::isfinite(omega), "encounter frequency must be > 0, got " << omega << " rad/s");
-    const double width = beach_width_at(radiation_condition_, omega, speed, env_.g);
-    try {
-      nu = freesurface::beach_profile(beach_, width, radiation_condition_.beach_strength * omega);
-    } catch (const InputError& e) {
-      throw InputError("at omega = " + std::to_string(omega) + " rad/s the beach of " +
-                       std::to_string(radiation_condition_.beach_width) + " wavelengths (" + std::to_string(width) +
-                       " m) does not fit the free-surface grid: " + e.what());
-    }
-  } else {
-    freesurface::require_supercritical(omega, speed, env_.g);
+Eigen::VectorXd RankineSolver::surface_damping(double omega) const {
+  if (radiation_condition_.kind != RadiationConditionKind::beach) {
+    freesurface::require_supercritical(omega, flow_.speed, env_.g);
+    return {};
   }
+  SEAKEEP_REQUIRE(omega > 0.0 && std::isfinite(omega), "encounter frequency must be > 0, got " << omega << " rad/s");
+  const double width = beach_width_at(radiation_condition_, omega, flow_.speed, env_.g);
+  try {
+    return freesurface::beach_profile(beach_, width, radiation_condition_.beach_strength * omega);
+  } catch (const InputError& e) {
+    throw InputError("at omega = " + std::to_string(omega) + " rad/s the beach of " +
+                     std::to_string(radiation_condition_.beach_width) + " wavelengths (" + std::to_string(width) +
+                     " m) does not fit the free-surface grid: " + e.what());
+  }
+}
+
+RankineSolver::MatrixXc RankineSolver::sources(const Parity& p, double omega, const Eigen::VectorXd& nu,
+                                               const MatrixXc& wave_rhs, PhaseTimings& timings) const {
+  const auto nb = static_cast<Eigen::Index>(n_hull_);
+  const Complex i_omega(0.0, omega);
+  auto t0 = Clock::now();
+  MatrixXc a = system(p, SurfaceCondition::linearized, omega, nu);
+  MatrixXc b = MatrixXc::Zero(a.rows(), 3 + wave_rhs.cols());
+  for (Eigen::Index c = 0; c < 3; ++c) {
+    const auto j = p.modes[static_cast<std::size_t>(c)];
+    b.col(c).head(nb) = i_omega * normals_.col(j).cast<Complex>() + m_.col(j).cast<Complex>();
+  }
+  b.rightCols(wave_rhs.cols()) = wave_rhs;
+  timings.assembly += seconds_since(t0);
+  t0 = Clock::now();
+  const DenseLu<Complex> lu(std::move(a));
+  timings.factorization += seconds_since(t0);
+  t0 = Clock::now();
+  MatrixXc sigma = lu.solve(b);
+  timings.solves += seconds_since(t0);
+  return sigma;
+}
+
+std::array<RankineSolver::MatrixXc, 2> RankineSolver::wave_forcing(double omega,
+                                                                   std::span<const IncidentWave> waves) const {
+  const double speed = flow_.speed;
   for (const auto& wave : waves) {
     const double omega0 = std::sqrt(env_.g * wave.wave_number);
     const double omega_e = omega0 - speed * wave.wave_number * std::cos(wave.heading);
@@ -367,20 +398,11 @@ FrequencyResult RankineSolver::solve(double omega, std::span<const IncidentWave>
   const auto nb = static_cast<Eigen::Index>(n_hull_);
   const auto nf = static_cast<Eigen::Index>(n_fs_);
   const auto nw = static_cast<Eigen::Index>(waves.size());
-  const Complex i_omega(0.0, omega);
-  FrequencyResult out;
-  out.omega = omega;
-  out.excitation.assign(waves.size(), results::Vector6c::Zero());
-  out.froude_krylov.assign(waves.size(), results::Vector6c::Zero());
-  if (with_elevation)
-    out.elevation = Elevations{MatrixXc::Zero(2 * nf, 6), MatrixXc::Zero(2 * nf, nw)};
-
-  // Incident wave on the hull and at the collocation points, at each point and its mirror image.
-  std::vector<IncidentField> fields;
-  for (const auto& wave : waves) fields.push_back({wave, env_.g});
+  // The incident wave on the hull and at the collocation points, at each point and its mirror
+  // image; the parity's part of -d phi0/dn on the hull and of -L[phi0] on z = 0.
   MatrixXc dn_port(nb, nw), dn_star(nb, nw), fs_port(nf, nw), fs_star(nf, nw);
   for (Eigen::Index w = 0; w < nw; ++w) {
-    const IncidentField& field = fields[static_cast<std::size_t>(w)];
+    const IncidentField field{waves[static_cast<std::size_t>(w)], env_.g};
     for (Eigen::Index i = 0; i < nb; ++i) {
       const Vec3& x = hull_points_[static_cast<std::size_t>(i)];
       const Vec3& nv = hull_normal_vectors_[static_cast<std::size_t>(i)];
@@ -394,6 +416,68 @@ FrequencyResult RankineSolver::solve(double omega, std::span<const IncidentWave>
       fs_port(r, w) = field.surface_operator(x, f, omega);
       fs_star(r, w) = field.surface_operator(mirrored(x), mirrored(f), omega);
     }
+  }
+  std::array<MatrixXc, 2> out;
+  for (std::size_t q = 0; q < 2; ++q) {
+    const double sign = parity_[q].sign;
+    out[q].resize(nb + nf, nw);
+    out[q].topRows(nb) = -0.5 * (dn_port + sign * dn_star);
+    out[q].bottomRows(nf) = -0.5 * (fs_port + sign * fs_star);
+  }
+  return out;
+}
+
+FieldSamples RankineSolver::field_at(double omega, std::span<const Vec3> points,
+                                     std::span<const IncidentWave> waves) const {
+  const Eigen::VectorXd nu = surface_damping(omega);
+  const std::array<MatrixXc, 2> forcing = wave_forcing(omega, waves);
+  const auto np = static_cast<Eigen::Index>(points.size());
+  const auto nw = static_cast<Eigen::Index>(waves.size());
+  FieldSamples out{MatrixXc::Zero(np, 6 + nw), {MatrixXc::Zero(np, 6 + nw), MatrixXc::Zero(np, 6 + nw), MatrixXc::Zero(np, 6 + nw)}};
+  PhaseTimings unused;
+  const std::array<influence::YReflection, 2> reflections{influence::YReflection::even, influence::YReflection::odd};
+  for (std::size_t q = 0; q < 2; ++q) {
+    const Parity& p = parity_[q];
+    const MatrixXc sigma = sources(p, omega, nu, forcing[q], unused);
+    influence::AssemblyOptions options;
+    options.images.y = reflections[q];
+    const auto hb = influence::assemble_influence_blocks(points, hull_mesh_, options);
+    const auto fb = influence::assemble_influence_blocks(points, surface_mesh_, options);
+    const auto nb = static_cast<Eigen::Index>(n_hull_);
+    auto apply = [&](const Eigen::MatrixXd& on_hull, const Eigen::MatrixXd& on_surface) -> MatrixXc {
+      return on_hull.cast<Complex>() * sigma.topRows(nb) + on_surface.cast<Complex>() * sigma.bottomRows(sigma.rows() - nb);
+    };
+    const MatrixXc phi = apply(hb.k0, fb.k0);
+    std::array<MatrixXc, 3> grad;
+    for (std::size_t a = 0; a < 3; ++a) grad[a] = apply(hb.k1[a], fb.k1[a]);
+    // The parity's solution holds its own modes and its part of every scattered wave.
+    for (Eigen::Index c = 0; c < 3; ++c) {
+      const auto j = p.modes[static_cast<std::size_t>(c)];
+      out.phi.col(j) = phi.col(c);
+      for (std::size_t a = 0; a < 3; ++a) out.grad[a].col(j) = grad[a].col(c);
+    }
+    out.phi.rightCols(nw) += phi.rightCols(nw);
+    for (std::size_t a = 0; a < 3; ++a) out.grad[a].rightCols(nw) += grad[a].rightCols(nw);
+  }
+  return out;
+}
+
+FrequencyResult RankineSolver::solve(double omega, std::span<const IncidentWave> waves, bool with_elevation) const {
+  const Eigen::VectorXd nu = surface_damping(omega);
+  const std::array<MatrixXc, 2> forcing = wave_forcing(omega, waves);
+  const auto nb = static_cast<Eigen::Index>(n_hull_);
+  const auto nf = static_cast<Eigen::Index>(n_fs_);
+  const auto nw = static_cast<Eigen::Index>(waves.size());
+  const Complex i_omega(0.0, omega);
+  FrequencyResult out;
+  out.omega = omega;
+  out.excitation.assign(waves.size(), results::Vector6c::Zero());
+  out.froude_krylov.assign(waves.size(), results::Vector6c::Zero());
+  if (with_elevation)
+    out.elevation = Elevations{MatrixXc::Zero(2 * nf, 6), MatrixXc::Zero(2 * nf, nw)};
+
+  for (Eigen::Index w = 0; w < nw; ++w) {
+    const IncidentField field{waves[static_cast<std::size_t>(w)], env_.g};
     // Froude-Krylov over both halves: rho int (i omega phi0 + W . grad phi0) n_k dS, or Tuck's form.
     results::Vector6c fk = results::Vector6c::Zero();
     for (Eigen::Index i = 0; i < nb; ++i) {
@@ -416,25 +500,10 @@ FrequencyResult RankineSolver::solve(double omega, std::span<const IncidentWave>
     out.excitation[static_cast<std::size_t>(w)] = fk;
   }
 
-  for (const Parity& p : parity_) {
-    auto t0 = Clock::now();
-    MatrixXc a = system(p, SurfaceCondition::linearized, omega, nu);
-    MatrixXc b = MatrixXc::Zero(nb + nf, 3 + nw);
-    for (Eigen::Index c = 0; c < 3; ++c) {
-      const auto j = p.modes[static_cast<std::size_t>(c)];
-      b.col(c).head(nb) = i_omega * normals_.col(j).cast<Complex>() + m_.col(j).cast<Complex>();
-    }
-    // The parity's part of the diffraction forcing: -d phi0/dn on the hull, -L[phi0] on z = 0.
-    b.block(0, 3, nb, nw) = -0.5 * (dn_port + p.sign * dn_star);
-    b.block(nb, 3, nf, nw) = -0.5 * (fs_port + p.sign * fs_star);
-    out.timings.assembly += seconds_since(t0);
-    t0 = Clock::now();
-    const DenseLu<Complex> lu(std::move(a));
-    out.timings.factorization += seconds_since(t0);
-    t0 = Clock::now();
-    const MatrixXc sigma = lu.solve(b);
-    out.timings.solves += seconds_since(t0);
-    t0 = Clock::now();
+  for (std::size_t q = 0; q < 2; ++q) {
+    const Parity& p = parity_[q];
+    const MatrixXc sigma = sources(p, omega, nu, forcing[q], out.timings);
+    const auto t0 = Clock::now();
     const MatrixXc t = force(p, sigma, omega);  // 3 x (3 + nw)
     for (Eigen::Index r = 0; r < 3; ++r) {
       const auto k = p.modes[static_cast<std::size_t>(r)];

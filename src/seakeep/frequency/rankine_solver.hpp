@@ -87,6 +87,15 @@ struct RadiationCondition {
 /// The beach's zone width [m] at encounter frequency omega [rad/s] and speed U [m/s] >= 0.
 [[nodiscard]] double beach_width_at(const RadiationCondition& condition, double omega, double speed, double g);
 
+/// Where the hull rows impose the body condition (and the forces sample phi).
+enum class HullCollocation {
+  centroid,       ///< at the panel centroids, as the thesis
+  /// averaged over each panel (influence::assemble_panel_averaged_blocks): removes the O(h)
+  /// error of the creases between flat panels on curved hulls (a hemisphere's heave added mass
+  /// 3.3 % high with 384 panels at Ka = 1 by centroids; docs/validation.md "Zero speed").
+  panel_average,
+};
+
 /// How T_kj and X_k are integrated over the hull.
 enum class ForceForm {
   /// The linearized pressure of §4.2, rho int (i omega phi + W . grad phi) n_k dS, with the
@@ -143,6 +152,15 @@ struct Elevations {
   Eigen::MatrixXcd diffraction;  ///< 2 n_fs x n_waves [m/m]
 };
 
+/// The potential and its gradient at arbitrary points of the fluid (z <= 0) [m]: per unit motion
+/// for the six radiation modes (columns 0..5, [m^2/s per m or rad]) and per unit incident
+/// amplitude for the scattered wave phi7 of each wave (columns 6..; incident wave not included).
+/// For energy-flux and Haskind checks and far-field evaluation.
+struct FieldSamples {
+  Eigen::MatrixXcd phi;                  ///< n_points x (6 + n_waves)
+  std::array<Eigen::MatrixXcd, 3> grad;  ///< d/dx, d/dy, d/dz, each n_points x (6 + n_waves)
+};
+
 /// Wall-clock seconds of the phases of one frequency.
 struct PhaseTimings {
   double assembly = 0.0;
@@ -173,12 +191,14 @@ class RankineSolver {
   /// panel, beach a grid collocated at its centroids (InputError otherwise).
   RankineSolver(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid, BaseFlowSamples flow,
                 Environment environment = {}, Vec3 reference_point = Vec3::Zero(),
-                ForceForm force_form = ForceForm::pressure, RadiationCondition radiation_condition = {});
+                ForceForm force_form = ForceForm::pressure, RadiationCondition radiation_condition = {},
+                HullCollocation hull_collocation = HullCollocation::centroid);
 
   /// The Neumann-Kelvin solver at speed U [m/s] >= 0.
   RankineSolver(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid, double speed,
                 Environment environment = {}, Vec3 reference_point = Vec3::Zero(),
-                ForceForm force_form = ForceForm::pressure, RadiationCondition radiation_condition = {});
+                ForceForm force_form = ForceForm::pressure, RadiationCondition radiation_condition = {},
+                HullCollocation hull_collocation = HullCollocation::centroid);
 
   /// Radiation and diffraction at encounter frequency omega [rad/s], one LU per parity.
   /// Each wave must have this encounter frequency: |omega0 - U k0 cos beta| = omega within 1e-9.
@@ -187,6 +207,12 @@ class RankineSolver {
   ///         wave of another encounter frequency.
   [[nodiscard]] FrequencyResult solve(double omega, std::span<const IncidentWave> waves = {},
                                       bool with_elevation = false) const;
+
+  /// The potentials of solve(omega, waves) at `points`, meant for points in the fluid off the
+  /// panels (on a panel the gradient is the limit on the side its normal points to: the fluid
+  /// side of the hull, not of the free surface). Solves the systems again.
+  [[nodiscard]] FieldSamples field_at(double omega, std::span<const Vec3> points,
+                                      std::span<const IncidentWave> waves = {}) const;
 
   /// A and B at encounter frequency omega (solve() without waves).
   [[nodiscard]] results::RadiationCoefficients radiation(double omega) const;
@@ -234,6 +260,16 @@ class RankineSolver {
   [[nodiscard]] MatrixXc system(const Parity& p, SurfaceCondition condition, double omega,
                                 const Eigen::VectorXd& nu = {}) const;
   [[nodiscard]] MatrixXc hull_integral(const Parity& p, const MatrixXc& f, const MatrixXc& w) const;
+  // The parity's part of the diffraction forcing of each wave (-d phi0/dn on the hull, -L[phi0]
+  // on z = 0), per parity; checks that every wave meets the ship at omega.
+  [[nodiscard]] std::array<MatrixXc, 2> wave_forcing(double omega, std::span<const IncidentWave> waves) const;
+  // The beach damping of the free-surface rows at omega (empty for shifted collocation, which
+  // it checks instead).
+  [[nodiscard]] Eigen::VectorXd surface_damping(double omega) const;
+  // The source strengths of the parity: columns 0..2 its radiation modes, 3.. the parity's part
+  // of each wave (RHS of the incident fields as solve() builds them); timings added to t.
+  [[nodiscard]] MatrixXc sources(const Parity& p, double omega, const Eigen::VectorXd& nu, const MatrixXc& wave_rhs,
+                                 PhaseTimings& t) const;
   // rho int (i omega phi + W . grad phi) n_k dS (or Tuck's form) for the parity's modes, per column of sigma.
   [[nodiscard]] MatrixXc force(const Parity& p, const MatrixXc& sigma, double omega) const;
 
@@ -244,6 +280,7 @@ class RankineSolver {
   bool lateral_flow_ = false;           // v != 0 somewhere on z = 0 (double body)
   ForceForm force_form_ = ForceForm::pressure;
   RadiationCondition radiation_condition_;
+  HullCollocation hull_collocation_ = HullCollocation::centroid;
   freesurface::BeachGeometry beach_;   // where the beach can lie (beach only)
   Environment env_;
   BaseFlowSamples flow_;
@@ -253,6 +290,7 @@ class RankineSolver {
   Eigen::MatrixXd w_;        // n_hull x 3 base flow W
   Eigen::VectorXd areas_;    // n_hull panel areas
   std::array<Parity, 2> parity_;
+  mesh::PanelMesh hull_mesh_, surface_mesh_;  // the source panels, for field_at
   double build_seconds_ = 0.0;
 };
 

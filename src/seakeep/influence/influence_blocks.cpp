@@ -3,6 +3,8 @@
 
 #include "seakeep/influence/influence_blocks.hpp"
 
+#include "seakeep/mesh/panel_quadrature.hpp"
+
 #include "seakeep/core/error.hpp"
 
 #include <cmath>
@@ -82,6 +84,47 @@ InfluenceBlocks assemble_influence_blocks(std::span<const Vec3> targets,
       }
       if (want.normal_velocity) out.kn(i, j) = options.target_normals[static_cast<std::size_t>(i)].dot(v);
     }
+  }
+  return out;
+}
+
+InfluenceBlocks assemble_panel_averaged_blocks(const mesh::PanelMesh& targets, const mesh::PanelMesh& mesh,
+                                               AssemblyOptions options) {
+  // 12 x chunk x n_panels doubles per temporary block.
+  constexpr std::size_t panels_per_chunk = 256;
+  const auto n_rows = static_cast<Eigen::Index>(targets.n_panels());
+  const auto n_cols = static_cast<Eigen::Index>(mesh.n_panels());
+  const BlockSelection& b = options.blocks;
+  InfluenceBlocks out;
+  auto zero = [&](Eigen::MatrixXd& m, bool selected) {
+    if (selected) m = Eigen::MatrixXd::Zero(n_rows, n_cols);
+  };
+  zero(out.k0, b.potential);
+  for (auto& m : out.k1) zero(m, b.velocity);
+  for (auto& m : out.k2) zero(m, b.gradient);
+  zero(out.kn, b.normal_velocity);
+  for (std::size_t first = 0; first < targets.n_panels(); first += panels_per_chunk) {
+    const std::size_t last = std::min(targets.n_panels(), first + panels_per_chunk);
+    std::vector<Vec3> points, normals;
+    std::vector<double> weights;
+    std::vector<Eigen::Index> owner;
+    for (std::size_t i = first; i < last; ++i)
+      for (const auto& q : mesh::panel_quadrature(targets.panel(i))) {
+        points.push_back(q.point);
+        normals.push_back(targets.panel(i).normal());
+        weights.push_back(q.weight);
+        owner.push_back(static_cast<Eigen::Index>(i));
+      }
+    options.target_normals = normals;
+    const InfluenceBlocks part = assemble_influence_blocks(points, mesh, options);
+    auto add = [&](Eigen::MatrixXd& to, const Eigen::MatrixXd& from) {
+      if (from.size() == 0) return;
+      for (std::size_t r = 0; r < points.size(); ++r) to.row(owner[r]) += weights[r] * from.row(static_cast<Eigen::Index>(r));
+    };
+    add(out.k0, part.k0);
+    for (std::size_t a = 0; a < 3; ++a) add(out.k1[a], part.k1[a]);
+    for (std::size_t a = 0; a < 6; ++a) add(out.k2[a], part.k2[a]);
+    add(out.kn, part.kn);
   }
   return out;
 }

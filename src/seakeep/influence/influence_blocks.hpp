@@ -79,6 +79,14 @@ struct InfluenceBlocks {
                                                         const mesh::PanelMesh& mesh,
                                                         const AssemblyOptions& options = {});
 
+/// The selected blocks averaged over each panel of `targets` (mesh/panel_quadrature.hpp: 9 or 12
+/// points), with the target panels' normals for Kn (options.target_normals is ignored). On a
+/// curved hull the field of the neighbouring flat panels has a log singularity along the creases,
+/// so centroid values carry an O(h) error that the averages do not (docs/theory/baseflow.md).
+/// Assembled a chunk of target panels at a time to bound the temporaries.
+[[nodiscard]] InfluenceBlocks assemble_panel_averaged_blocks(const mesh::PanelMesh& targets,
+                                                             const mesh::PanelMesh& mesh, AssemblyOptions options);
+
 /// The panel centroids of a mesh (the usual hull collocation points) [m].
 [[nodiscard]] std::vector<Vec3> panel_centroids(const mesh::PanelMesh& mesh);
 

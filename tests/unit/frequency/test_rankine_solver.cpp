@@ -108,6 +108,38 @@ TEST(RankineSolver, BeachSolvesZeroSpeedAndLowTau) {
   EXPECT_GT(d.damping(2, 2), 0.0);
 }
 
+TEST(RankineSolver, FieldAtTheHullSatisfiesTheBodyCondition) {
+  // d phi_j / dn = i omega n_j at the hull centroids (the hull rows, §5.2, at U = 0 where m_j = 0),
+  // and the scattered wave cancels the incident normal velocity there: d phi7/dn = -d phi0/dn.
+  const HullCase s = small_wigley();
+  const double omega = 3.0 * std::sqrt(g / s.length);
+  const RankineSolver still(s.hull, beach_grid(s.hull), 0.0, Environment{}, Vec3::Zero(), ForceForm::pressure, beach);
+  std::vector<Vec3> points;
+  for (const auto& panel : s.hull.panels()) points.push_back(panel.centroid());
+  const IncidentWave wave = incident_wave_at_encounter(omega, 0.0, 0.75 * std::numbers::pi, g);
+  const FieldSamples f = still.field_at(omega, points, std::span(&wave, 1));
+  const double k0 = wave.wave_number;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto r = static_cast<Eigen::Index>(i);
+    const Vec3& n = s.hull.panel(i).normal();
+    const Vec3 moment = points[i].cross(n);
+    const std::array<double, 6> nj{n.x(), n.y(), n.z(), moment.x(), moment.y(), moment.z()};
+    for (Eigen::Index j = 0; j < 6; ++j) {
+      const std::complex<double> dn = f.grad[0](r, j) * n.x() + f.grad[1](r, j) * n.y() + f.grad[2](r, j) * n.z();
+      EXPECT_NEAR(std::abs(dn - std::complex<double>(0.0, omega * nj[static_cast<std::size_t>(j)])), 0.0, 1e-9 * omega)
+          << "panel " << i << " mode " << j + 1;
+    }
+    // phi0 = (i g / omega) e^{k z} e^{-i k (x cos b + y sin b)} (unit amplitude, §1)
+    const Vec3& x = points[i];
+    const std::complex<double> phi0 = std::complex<double>(0.0, g / omega) * std::exp(k0 * x.z()) *
+                                      std::exp(std::complex<double>(0.0, -k0 * (x.x() * std::cos(wave.heading) + x.y() * std::sin(wave.heading))));
+    const std::complex<double> dphi0 = phi0 * (std::complex<double>(0.0, -k0 * std::cos(wave.heading)) * n.x() +
+                                               std::complex<double>(0.0, -k0 * std::sin(wave.heading)) * n.y() + k0 * n.z());
+    const std::complex<double> dn7 = f.grad[0](r, 6) * n.x() + f.grad[1](r, 6) * n.y() + f.grad[2](r, 6) * n.z();
+    EXPECT_NEAR(std::abs(dn7 + dphi0), 0.0, 1e-9 * std::abs(phi0) * k0) << "panel " << i;
+  }
+}
+
 TEST(RankineSolver, BeachNeedsAnUnshiftedGridWideEnoughForTheZone) {
   const HullCase s = small_wigley();
   EXPECT_THROW(RankineSolver(s.hull, coarse_grid(s.hull), 0.0, Environment{}, Vec3::Zero(), ForceForm::pressure, beach),

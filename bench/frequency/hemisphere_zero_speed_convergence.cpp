@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: The seakeep authors
+
+/// Floating hemisphere at zero speed with the beach radiation condition (issue 8): heave and
+/// surge added mass and damping against Hulme's multipole solution (analytic/floating_hemisphere),
+/// and their sensitivity to the hull mesh, the free-surface spacing, the undamped margin and the
+/// beach width and strength. Prints the tables of docs/validation.md ("Zero speed").
+///   hemisphere_zero_speed_convergence [study]   study: default | hull | spacing | beach | all
+
+#include "seakeep/analytic/floating_hemisphere.hpp"
+#include "seakeep/freesurface/free_surface_grid.hpp"
+#include "seakeep/frequency/beach_grid.hpp"
+#include "seakeep/frequency/rankine_solver.hpp"
+#include "seakeep/hull/body_of_revolution.hpp"
+#include "seakeep/mesh/hull_meshing.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace seakeep;
+
+constexpr double a = 1.0;  // radius [m]
+
+struct Setting {
+  int hull_length = 24, hull_girth = 8;
+  frequency::HullCollocation collocation = frequency::HullCollocation::panel_average;
+  frequency::BeachGridSettings grid;
+  frequency::RadiationCondition condition{frequency::RadiationConditionKind::beach, 1.0, 1.0};
+};
+
+void run(const Setting& s, const std::vector<double>& kas, const char* label) {
+  const Environment env;
+  const hull::Sphere body(a, Eigen::Vector3d::Zero(), hull::RevolutionPart::below_waterline);
+  const mesh::PanelMesh hull =
+      mesh::mesh_body_of_revolution(body, {.panels_length = s.hull_length, .panels_girth = s.hull_girth});
+  const freesurface::Waterline wl = freesurface::waterline_of(hull);
+  const double mass = 2.0 / 3.0 * std::numbers::pi * env.rho * a * a * a;
+  std::printf("# %s: hull %d x %d (%zu panels, %s), spacing %.3g a (hull), %.3g per wavelength, margin %.3g wavelengths, "
+              "growth %.3g, beach %.3g wavelengths x strength %.3g\n",
+              label, s.hull_length, s.hull_girth, hull.n_panels(),
+              s.collocation == frequency::HullCollocation::centroid ? "centroids" : "panel averages", 2.0 * a / s.grid.panels_per_length,
+              s.grid.panels_per_wavelength, s.grid.margin, s.grid.growth, s.condition.beach_width,
+              s.condition.beach_strength);
+  std::printf("#  Ka     N_fs   a33      ref      err%%    b33      ref      err%%    a11      ref      err%%    b11      ref      err%%   seconds\n");
+  for (const double ka : kas) {
+    const double omega = std::sqrt(ka * env.g / a);
+    const auto t0 = std::chrono::steady_clock::now();
+    const freesurface::FreeSurfaceGrid grid(wl, frequency::beach_grid_options(wl, omega, 0.0, env.g, s.condition, s.grid));
+    const frequency::RankineSolver solver(hull, grid, 0.0, env, Eigen::Vector3d::Zero(), frequency::ForceForm::pressure,
+                                          s.condition, s.collocation);
+    const auto c = solver.radiation(omega);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const auto h = analytic::hemisphere_heave(ka);
+    const auto su = analytic::hemisphere_surge(ka);
+    const double v[4] = {c.added_mass(2, 2) / mass, c.damping(2, 2) / (mass * omega), c.added_mass(0, 0) / mass,
+                         c.damping(0, 0) / (mass * omega)};
+    const double r[4] = {h.added_mass, h.damping, su.added_mass, su.damping};
+    std::printf("%6.3f %6zu", ka, grid.n_panels());
+    for (int k = 0; k < 4; ++k) std::printf("  %7.4f  %7.4f %6.2f", v[k], r[k], 100.0 * (v[k] / r[k] - 1.0));
+    std::printf("  %6.1f\n", seconds);
+    std::fflush(stdout);
+  }
+}
+
+// The omega -> infinity limit (phi = 0 on z = 0: the half of a sphere translating in unbounded
+// fluid in heave, a33 = 0.5) and the rigid lid (the same in surge, a11 = 0.5), on a grid of
+// 2 diameters: the hull-mesh error alone.
+void limits(int hull_length, int hull_girth, frequency::HullCollocation collocation) {
+  const Environment env;
+  const hull::Sphere body(a, Eigen::Vector3d::Zero(), hull::RevolutionPart::below_waterline);
+  const mesh::PanelMesh hull = mesh::mesh_body_of_revolution(body, {.panels_length = hull_length, .panels_girth = hull_girth});
+  const freesurface::FreeSurfaceGrid grid(freesurface::waterline_of(hull),
+                                          {.upstream = 2.0, .downstream = 2.0, .side = 2.5, .panels_per_length = 10,
+                                           .waterline_rows = 4, .collocation_shift = 0.0, .growth = 1.2, .max_spacing = 0.5});
+  const frequency::RankineSolver solver(hull, grid, 0.0, env, Eigen::Vector3d::Zero(), frequency::ForceForm::pressure,
+                                        {}, collocation);
+  const double mass = 2.0 / 3.0 * std::numbers::pi * env.rho * a * a * a;
+  const auto inf = solver.limit(frequency::SurfaceCondition::infinite_frequency);
+  const auto lid = solver.limit(frequency::SurfaceCondition::rigid_lid);
+  const auto h_inf = analytic::hemisphere_heave_limit(analytic::FrequencyLimit::infinite);
+  const auto s_lid = analytic::hemisphere_surge_limit(analytic::FrequencyLimit::zero);
+  const auto h_lid = analytic::hemisphere_heave_limit(analytic::FrequencyLimit::zero);
+  const auto s_inf = analytic::hemisphere_surge_limit(analytic::FrequencyLimit::infinite);
+  std::printf("# limits, hull %d x %d (%zu panels, %s): a33(inf) %.4f (ref %.4f)  a11(0) %.4f (ref %.4f)  a33(0) %.4f (ref %.4f)  a11(inf) %.4f (ref %.4f)\n",
+              hull_length, hull_girth, hull.n_panels(),
+              collocation == frequency::HullCollocation::centroid ? "centroids" : "panel averages", inf.added_mass(2, 2) / mass, h_inf.added_mass,
+              lid.added_mass(0, 0) / mass, s_lid.added_mass, lid.added_mass(2, 2) / mass, h_lid.added_mass,
+              inf.added_mass(0, 0) / mass, s_inf.added_mass);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string study = argc > 1 ? argv[1] : "default";
+  const std::vector<double> kas{0.1, 0.2, 0.3, 0.5, 0.7, 1.0, 1.5, 2.0, 2.5, 3.0};
+  const Setting base;
+  if (study == "limits" || study == "all")
+    for (const auto c : {frequency::HullCollocation::centroid, frequency::HullCollocation::panel_average})
+      for (const auto& [nl, ng] : {std::pair{16, 6}, std::pair{24, 8}, std::pair{48, 16}}) limits(nl, ng, c);
+  if (study == "default" || study == "all") run(base, kas, "default");
+  if (study == "hull" || study == "all") {
+    for (const auto& [nl, ng] : {std::pair{16, 6}, std::pair{32, 12}, std::pair{48, 16}}) {
+      Setting s = base;
+      s.hull_length = nl;
+      s.hull_girth = ng;
+      run(s, {0.3, 1.0, 2.0}, "hull mesh");
+      s.collocation = frequency::HullCollocation::centroid;
+      run(s, {0.3, 1.0, 2.0}, "hull mesh");
+    }
+  }
+  if (study == "spacing" || study == "all") {
+    for (const double ppw : {7.0, 14.0}) {
+      Setting s = base;
+      s.grid.panels_per_wavelength = ppw;
+      run(s, {0.3, 1.0, 2.0}, "outer spacing");
+    }
+    for (const double ppl : {10.0, 30.0}) {
+      Setting s = base;
+      s.grid.panels_per_length = ppl;
+      run(s, {0.3, 1.0, 2.0}, "spacing at the hull");
+    }
+  }
+  if (study == "beach" || study == "all") {
+    for (const double margin : {0.25, 1.0}) {
+      Setting s = base;
+      s.grid.margin = margin;
+      run(s, {0.3, 1.0, 2.0}, "undamped margin");
+    }
+    for (const double width : {0.5, 2.0}) {
+      Setting s = base;
+      s.condition.beach_width = width;
+      run(s, {0.3, 1.0, 2.0}, "beach width");
+    }
+    for (const double strength : {0.5, 2.0}) {
+      Setting s = base;
+      s.condition.beach_strength = strength;
+      run(s, {0.3, 1.0, 2.0}, "beach strength");
+    }
+  }
+  return 0;
+}
