@@ -28,7 +28,7 @@ using namespace seakeep;
 constexpr double a = 1.0;  // radius [m]
 
 struct Setting {
-  int hull_length = 24, hull_girth = 8;
+  int hull_length = 32, hull_girth = 12;
   frequency::HullCollocation collocation = frequency::HullCollocation::panel_average;
   frequency::BeachGridSettings grid;
   frequency::RadiationCondition condition{frequency::RadiationConditionKind::beach, 1.0, 1.0};
@@ -105,7 +105,7 @@ int main(int argc, char** argv) {
       for (const auto& [nl, ng] : {std::pair{16, 6}, std::pair{24, 8}, std::pair{48, 16}}) limits(nl, ng, c);
   if (study == "default" || study == "all") run(base, kas, "default");
   if (study == "hull" || study == "all") {
-    for (const auto& [nl, ng] : {std::pair{16, 6}, std::pair{32, 12}, std::pair{48, 16}}) {
+    for (const auto& [nl, ng] : {std::pair{16, 6}, std::pair{24, 8}, std::pair{48, 16}}) {
       Setting s = base;
       s.hull_length = nl;
       s.hull_girth = ng;
@@ -113,6 +113,13 @@ int main(int argc, char** argv) {
       s.collocation = frequency::HullCollocation::centroid;
       run(s, {0.3, 1.0, 2.0}, "hull mesh");
     }
+  }
+  if (study == "ci") {  // the cheap setting of tests/validation/zero_speed/test_hemisphere.cpp
+    Setting s = base;
+    s.hull_length = 24;
+    s.hull_girth = 8;
+    s.grid.growth = 1.2;
+    run(s, {1.0, 2.0}, "ci");
   }
   if (study == "spacing" || study == "all") {
     for (const double ppw : {7.0, 14.0}) {

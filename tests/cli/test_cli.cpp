@@ -245,6 +245,37 @@ TEST(Cli, RankineCaseWritesSolverOutputsAndHeaveExcitationTendsToRhoGAwp) {
     EXPECT_NE(vtp.find(array), std::string::npos) << array;
 }
 
+// A coarse zero-speed Rankine run (tests/data/cases/rankine_zero_speed.toml, seconds): the beach
+// is chosen and recorded, heave is physical at every frequency, and the beam-sea sway force is
+// there (zero speed, all headings).
+TEST(Cli, RankineZeroSpeedCaseTakesTheBeach) {
+  const fs::path out = fs::path(SEAKEEP_CLI_SCRATCH) / "rankine_zero_speed";
+  fs::remove_all(out);
+  const Result r =
+      run("run '" + std::string(SEAKEEP_TEST_DATA_DIR) + "/cases/rankine_zero_speed.toml' --output '" + out.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"radiation.csv", "excitation.csv", "motions.csv", "run.json", "freesurface_Fr0.000_w3.00.vtp"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  int heave_rows = 0;
+  for (const auto& v : numeric_rows(out / "radiation.csv"))
+    if (v[5] == 3.0 && v[6] == 3.0) {
+      EXPECT_GT(v[7], 0.0) << "A33 at omega = " << v[2];
+      EXPECT_GT(v[8], 0.0) << "B33 at omega = " << v[2];
+      ++heave_rows;
+    }
+  EXPECT_EQ(heave_rows, 2);
+  int beam_rows = 0;
+  for (const auto& v : numeric_rows(out / "excitation.csv"))
+    if (std::abs(v[2] - 90.0) < 1e-9 && v[6] == 2.0) {
+      EXPECT_GT(v[9], 0.0) << "|X2| in beam seas";
+      ++beam_rows;
+    }
+  EXPECT_EQ(beam_rows, 2);
+  const std::string json = file_text(out / "run.json");
+  for (const char* key : {"radiation_condition", "\"beach\"", "auto: zero speed", "beach_width_wavelengths"})
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+}
+
 // A coarse time-domain run (tests/data/cases/time_domain_small.toml, seconds): A and B of all 36
 // pairs at both frequencies, heave's physical, the wave-resistance history and the force
 // histories written, and run.json's time_domain section.

@@ -606,6 +606,11 @@ results::RadiationCoefficients RankineSolver::limit(SurfaceCondition condition) 
 }
 
 WaveResults wave_results(const RankineSolver& solver, const results::WaveGrid& grid, std::ostream* progress) {
+  return wave_results([&solver](double omega, std::span<const IncidentWave> waves) { return solver.solve(omega, waves); },
+                      grid, progress);
+}
+
+WaveResults wave_results(const SolveAtFrequency& solve, const results::WaveGrid& grid, std::ostream* progress) {
   results::validate(grid);
   const results::EncounterGroups groups = results::group_by_encounter_frequency(grid, same_frequency);
   WaveResults out;
@@ -622,7 +627,7 @@ WaveResults wave_results(const RankineSolver& solver, const results::WaveGrid& g
     }
     FrequencyResult r;
     try {
-      r = solver.solve(omega, waves);
+      r = solve(omega, waves);
     } catch (...) {
       std::throw_with_nested(Error("Rankine solver at encounter frequency " + std::to_string(omega) + " rad/s"));
     }

@@ -41,6 +41,7 @@
 
 #include <array>
 #include <complex>
+#include <functional>
 #include <optional>
 #include <span>
 #include <vector>
@@ -303,6 +304,13 @@ struct WaveResults {
   PhaseTimings timings;                 ///< summed over the frequencies
 };
 [[nodiscard]] WaveResults wave_results(const RankineSolver& solver, const results::WaveGrid& grid,
+                                       std::ostream* progress = nullptr);
+
+/// The same with a solve per encounter frequency that may use its own solver (the beach
+/// radiation condition builds a grid per frequency): solve(omega, waves) must return what
+/// RankineSolver::solve does.
+using SolveAtFrequency = std::function<FrequencyResult(double omega, std::span<const IncidentWave> waves)>;
+[[nodiscard]] WaveResults wave_results(const SolveAtFrequency& solve, const results::WaveGrid& grid,
                                        std::ostream* progress = nullptr);
 
 }  // namespace seakeep::frequency

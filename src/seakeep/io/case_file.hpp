@@ -46,6 +46,10 @@ struct FreeSurfaceInput {
   int waterline_rows = 4;
   double collocation_shift = 1.0;  ///< [panel lengths], 0 or 1
   double min_panels_per_wavelength = 8.0;
+  std::string radiation_condition = "auto";  ///< auto, shifted-collocation, beach
+  double beach_width = 1.0;                  ///< [longest generated wavelengths]
+  double beach_strength = 1.0;               ///< nu_max / omega [-]
+  double growth = 1.1;                       ///< outer panel growth of the beach grids [-]
   std::vector<double> wave_pattern_omega_nd;  ///< [-]
   /// Which of upstream, downstream, side the case gave: the time domain widens the others.
   bool upstream_given = false, downstream_given = false, side_given = false;

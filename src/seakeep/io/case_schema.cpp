@@ -62,6 +62,16 @@ const std::vector<KeySpec>& keys() {
        "upstream shift of free-surface collocation points [panel lengths]: 1 (the radiation condition) or 0"},
       {"free_surface", "min_panels_per_wavelength", K::number, B::positive, "8.0",
        "resolution check: warn when the shortest generated wave has fewer panels than this"},
+      {"free_surface", "radiation_condition", K::string, B::any, "\"auto\"",
+       "how the waves leave the grid: shifted-collocation (the thesis's, tau = omega U/g > 1/4 only), beach (any tau "
+       "and zero speed; a grid per frequency), or auto (the beach at zero speed or when a frequency of the speed has "
+       "tau <= 1/4 + 0.01, for all of that speed's frequencies)",
+       {"auto", "shifted-collocation", "beach"}},
+      {"free_surface", "beach_width", K::number, B::positive, "1.0",
+       "beach zone width [longest generated wavelengths] (radiation_condition = beach)"},
+      {"free_surface", "beach_strength", K::number, B::positive, "1.0", "beach peak damping nu_max / omega [-]"},
+      {"free_surface", "growth", K::number, B::at_least_one, "1.1",
+       "ratio of successive outer panel sides of the beach grids [-], 1 to 2"},
       {"free_surface", "wave_pattern_omega_nd", K::number_list, B::positive, "",
        "encounter frequencies omega sqrt(L/g) at which the wave elevation on the free-surface grid is written "
        "(freesurface_Fr*_w*.vtp, wave_pattern_Fr*_w*.csv); none by default"},

@@ -7,6 +7,7 @@
 #include "seakeep/core/error.hpp"
 #include "seakeep/core/text.hpp"
 #include "seakeep/freesurface/free_surface_grid.hpp"
+#include "seakeep/frequency/beach_grid.hpp"
 #include "seakeep/frequency/rankine_solver.hpp"
 #include "seakeep/io/output_file.hpp"
 #include "seakeep/io/wave_pattern.hpp"
@@ -57,15 +58,49 @@ std::string heading_label(double heading_deg) {
   return text;
 }
 
-freesurface::FreeSurfaceGrid free_surface_grid(const Case& c, const freesurface::Waterline& waterline) {
-  const FreeSurfaceInput& fs = c.free_surface;
-  const freesurface::GridOptions options{fs.upstream, fs.downstream, fs.side, fs.panels_per_length, fs.waterline_rows,
-                                         fs.collocation_shift};
+freesurface::FreeSurfaceGrid free_surface_grid(const Case& c, const freesurface::Waterline& waterline,
+                                               const freesurface::GridOptions& options) {
   try {
     return freesurface::FreeSurfaceGrid(waterline, options);
   } catch (const InputError& e) {
     throw InputError(c.path.string() + ": [free_surface]: " + e.what());
   }
+}
+
+// The case's grid, for the shifted-collocation radiation condition.
+freesurface::FreeSurfaceGrid free_surface_grid(const Case& c, const freesurface::Waterline& waterline) {
+  const FreeSurfaceInput& fs = c.free_surface;
+  return free_surface_grid(c, waterline, {fs.upstream, fs.downstream, fs.side, fs.panels_per_length, fs.waterline_rows,
+                                          fs.collocation_shift});
+}
+
+// The radiation condition of one speed and why it was chosen.
+struct SpeedCondition {
+  frequency::RadiationCondition condition;
+  std::string reason;
+  [[nodiscard]] bool beach() const { return condition.kind == frequency::RadiationConditionKind::beach; }
+  [[nodiscard]] std::string name() const { return beach() ? "beach" : "shifted-collocation"; }
+};
+
+// free_surface.radiation_condition at speed U: "auto" takes the beach at zero speed or when any
+// encounter frequency of the speed has tau <= 1/4 + tau_margin, and then for all of the speed's
+// frequencies, so that a sweep across tau = 1/4 is solved by one method and its curves join.
+SpeedCondition speed_condition(const Case& c, const CaseFrequencies& f, double length, double speed) {
+  const FreeSurfaceInput& fs = c.free_surface;
+  const frequency::RadiationCondition beach{frequency::RadiationConditionKind::beach, fs.beach_width, fs.beach_strength};
+  const frequency::RadiationCondition shifted{};
+  if (fs.radiation_condition == "beach") return {beach, "free_surface.radiation_condition = \"beach\""};
+  if (fs.radiation_condition == "shifted-collocation")
+    return {shifted, "free_surface.radiation_condition = \"shifted-collocation\""};
+  if (speed == 0.0) return {beach, "auto: zero speed"};
+  const double g = c.environment.g;
+  const double omega = encounter_frequencies(c, f, length, speed).front();
+  const double tau = omega * speed / g;
+  if (tau <= 0.25 + freesurface::tau_margin)
+    return {beach, "auto: tau = " + format_double(tau) + " <= 1/4 + " + format_double(freesurface::tau_margin) +
+                       " at omega = " + format_double(omega) + " rad/s, so every frequency of this speed"};
+  return {shifted, "auto: tau >= " + format_double(tau) + " > 1/4 + " + format_double(freesurface::tau_margin) +
+                       " at every frequency"};
 }
 
 void add(frequency::PhaseTimings& sum, const frequency::PhaseTimings& t) {
@@ -81,30 +116,89 @@ struct RankineSetup {
   const PreparedHull& p;
   CaseFrequencies frequencies;
   freesurface::Waterline waterline;
-  freesurface::FreeSurfaceGrid grid;
-  const baseflow::DoubleBodyFlow* double_body;  // null for Neumann-Kelvin
+  std::optional<freesurface::FreeSurfaceGrid> grid;  // the case's grid, when a speed uses shifted collocation
+  const baseflow::DoubleBodyFlow* double_body;  // null for Neumann-Kelvin (or zero speed only)
 
   [[nodiscard]] double g() const { return c.environment.g; }
   [[nodiscard]] double length() const { return p.reference_length; }
 };
 
 struct SpeedSolution {
+  SpeedCondition condition;
+  std::size_t min_fs_panels = 0, max_fs_panels = 0;  // over the frequencies (one grid: equal)
   SpeedCoefficients coefficients;
   frequency::PhaseTimings timings;  // summed over every solve of the speed
   double build_seconds = 0.0;
   std::size_t n_frequencies = 0;
 };
 
-frequency::BaseFlowSamples samples_at(const RankineSetup& s, double speed) {
-  if (s.double_body != nullptr)
-    return frequency::double_body_samples(*s.double_body, s.grid, speed, m_term_method(s.c.run.m_terms));
-  return frequency::neumann_kelvin_samples(s.p.hull.mesh, s.grid, speed);
+frequency::BaseFlowSamples samples_at(const RankineSetup& s, const freesurface::FreeSurfaceGrid& grid, double speed) {
+  if (s.double_body != nullptr && speed > 0.0)
+    return frequency::double_body_samples(*s.double_body, grid, speed, m_term_method(s.c.run.m_terms));
+  return frequency::neumann_kelvin_samples(s.p.hull.mesh, grid, speed);
 }
+
+// The solvers of one speed: one on the case's grid (shifted collocation), or one per encounter
+// frequency on a grid sized by its wavelengths (beach), built when first asked for.
+class SpeedSolvers {
+ public:
+  SpeedSolvers(const RankineSetup& s, const RestoringAtSpeed& sp, SpeedCondition condition, std::ostream& log)
+      : s_(s), sp_(sp), condition_(std::move(condition)), log_(log) {
+    if (!condition_.beach()) build(*s_.grid);
+  }
+
+  // The solver for encounter frequency omega [rad/s], and its grid.
+  const frequency::RankineSolver& at(double omega) {
+    if (condition_.beach() && (!solver_ || std::abs(omega - omega_) > 1e-12 * omega)) {
+      const FreeSurfaceInput& fs = s_.c.free_surface;
+      const frequency::BeachGridSettings settings{.panels_per_length = fs.panels_per_length,
+                                                  .growth = fs.growth,
+                                                  .waterline_rows = fs.waterline_rows};
+      solver_.reset();
+      grid_.reset();
+      grid_.emplace(free_surface_grid(
+          s_.c, s_.waterline,
+          frequency::beach_grid_options(s_.waterline, omega, sp_.speed, s_.g(), condition_.condition, settings)));
+      omega_ = omega;
+      build(*grid_);
+    }
+    return *solver_;
+  }
+  [[nodiscard]] const freesurface::FreeSurfaceGrid& grid() const { return grid_ ? *grid_ : *s_.grid; }
+  [[nodiscard]] const SpeedCondition& condition() const { return condition_; }
+  double build_seconds = 0.0;
+  std::size_t min_fs_panels = 0, max_fs_panels = 0;
+
+ private:
+  void build(const freesurface::FreeSurfaceGrid& grid) {
+    solver_.emplace(s_.p.hull.mesh, grid, samples_at(s_, grid, sp_.speed), s_.c.environment, frequency::Vec3::Zero(),
+                    frequency::ForceForm::pressure, condition_.condition);
+    build_seconds += solver_->build_seconds();
+    min_fs_panels = min_fs_panels == 0 ? grid.n_panels() : std::min(min_fs_panels, grid.n_panels());
+    max_fs_panels = std::max(max_fs_panels, grid.n_panels());
+    if (!condition_.beach() || !logged_) {
+      log_ << "seakeep: rankine: " << solver_->n_hull() << " hull + " << solver_->n_free_surface()
+           << " free-surface panels = " << solver_->n_unknowns() << " unknowns per parity"
+           << (condition_.beach() ? " at the first frequency (a grid per frequency, sized by its wavelengths)" : "")
+           << "; influence blocks built in " << solver_->build_seconds() << " s\n";
+      logged_ = true;
+    }
+  }
+
+  const RankineSetup& s_;
+  const RestoringAtSpeed& sp_;
+  SpeedCondition condition_;
+  std::ostream& log_;
+  std::optional<freesurface::FreeSurfaceGrid> grid_;
+  std::optional<frequency::RankineSolver> solver_;
+  double omega_ = -1.0;
+  bool logged_ = false;
+};
 
 // The resolution check at the highest encounter frequency of the speed (the shortest waves).
 void check_speed_resolution(const RankineSetup& s, const RestoringAtSpeed& sp, SolverStage& stage, std::ostream& log) {
   const double omega = encounter_frequencies(s.c, s.frequencies, s.length(), sp.speed).back();
-  const auto report = freesurface::check_resolution(s.grid, omega, sp.speed, s.g(), s.c.free_surface.min_panels_per_wavelength);
+  const auto report = freesurface::check_resolution(*s.grid, omega, sp.speed, s.g(), s.c.free_surface.min_panels_per_wavelength);
   log << "seakeep: rankine: shortest generated wave at omega = " << omega << " rad/s: " << report.shortest_wavelength
       << " m, " << report.panels_per_wavelength << " panels per wavelength (panel side " << report.panel_side << " m)\n";
   for (const auto& w : report.warnings) {
@@ -115,13 +209,13 @@ void check_speed_resolution(const RankineSetup& s, const RestoringAtSpeed& sp, S
 }
 
 // A and B at the case's own radiation frequencies, one solve() each (for their timings).
-results::RadiationTable radiation_at(const frequency::RankineSolver& solver, const std::vector<double>& omegas,
+results::RadiationTable radiation_at(SpeedSolvers& solvers, double speed, const std::vector<double>& omegas,
                                      frequency::PhaseTimings& timings, std::ostream& log) {
   results::RadiationTable table;
-  table.speed = solver.speed();
+  table.speed = speed;
   for (std::size_t k = 0; k < omegas.size(); ++k) {
     const auto t0 = Clock::now();
-    const frequency::FrequencyResult r = solver.solve(omegas[k]);
+    const frequency::FrequencyResult r = solvers.at(omegas[k]).solve(omegas[k]);
     table.omega.push_back(omegas[k]);
     table.added_mass.push_back(r.radiation.added_mass);
     table.damping.push_back(r.radiation.damping);
@@ -135,8 +229,8 @@ results::RadiationTable radiation_at(const frequency::RankineSolver& solver, con
 
 // The wave elevation of every radiation mode and of the diffraction at every heading at
 // encounter frequency omega_nd sqrt(g/L): one more solve(), then the .vtp and the .csv.
-std::vector<std::string> write_wave_pattern(const RankineSetup& s, const frequency::RankineSolver& solver,
-                                            const RestoringAtSpeed& sp, double omega_nd, frequency::PhaseTimings& timings,
+std::vector<std::string> write_wave_pattern(const RankineSetup& s, SpeedSolvers& solvers, const RestoringAtSpeed& sp,
+                                            double omega_nd, frequency::PhaseTimings& timings,
                                             const std::filesystem::path& dir, std::ostream& log) {
   const auto t0 = Clock::now();
   const double omega = omega_nd * std::sqrt(s.g() / s.length());
@@ -146,14 +240,15 @@ std::vector<std::string> write_wave_pattern(const RankineSetup& s, const frequen
     waves.push_back(frequency::incident_wave_at_encounter(omega, sp.speed, s.frequencies.headings[h], s.g()));
     pattern.problems.push_back(heading_label(s.c.run.headings_deg[h]));
   }
-  const frequency::FrequencyResult r = solver.solve(omega, waves, /*with_elevation=*/true);
+  const frequency::FrequencyResult r = solvers.at(omega).solve(omega, waves, /*with_elevation=*/true);
+  const freesurface::FreeSurfaceGrid& grid = solvers.grid();
   add(timings, r.timings);
   pattern.elevation.resize(r.elevation->radiation.rows(), static_cast<Eigen::Index>(pattern.problems.size()));
   pattern.elevation << r.elevation->radiation, r.elevation->diffraction;
   const std::string stem = wave_pattern_stem(sp.froude, omega_nd);
   const std::vector<std::string> files{"freesurface_" + stem + ".vtp", "wave_pattern_" + stem + ".csv"};
-  write_text_file(dir / files[0], wave_pattern_vtp(s.grid, pattern));
-  write_text_file(dir / files[1], wave_pattern_csv(s.grid, pattern));
+  write_text_file(dir / files[0], wave_pattern_vtp(grid, pattern));
+  write_text_file(dir / files[1], wave_pattern_csv(grid, pattern));
   log << "seakeep: rankine: wave pattern at omega sqrt(L/g) = " << omega_nd << " (omega = " << omega << " rad/s), "
       << seconds_since(t0) << " s\n";
   return files;
@@ -161,16 +256,18 @@ std::vector<std::string> write_wave_pattern(const RankineSetup& s, const frequen
 
 SpeedSolution solve_speed(const RankineSetup& s, const RestoringAtSpeed& sp, SolverStage& stage,
                           const std::filesystem::path& dir, std::ostream& log) {
-  log << "seakeep: rankine: Fr " << sp.froude << " (U = " << sp.speed << " m/s): building the influence blocks\n";
-  const frequency::RankineSolver solver(s.p.hull.mesh, s.grid, samples_at(s, sp.speed), s.c.environment,
-                                        frequency::Vec3::Zero(), frequency::ForceForm::pressure);
-  log << "seakeep: rankine: " << solver.n_hull() << " hull + " << solver.n_free_surface() << " free-surface panels = "
-      << solver.n_unknowns() << " unknowns per parity; influence blocks built in " << solver.build_seconds() << " s\n";
-  check_speed_resolution(s, sp, stage, log);
+  SpeedCondition condition = speed_condition(s.c, s.frequencies, s.length(), sp.speed);
+  log << "seakeep: rankine: Fr " << sp.froude << " (U = " << sp.speed << " m/s): radiation condition " << condition.name()
+      << " (" << condition.reason << "); building the influence blocks\n";
+  SpeedSolvers solvers(s, sp, condition, log);
+  if (!condition.beach()) check_speed_resolution(s, sp, stage, log);
   SpeedSolution out;
-  out.build_seconds = solver.build_seconds();
   const results::WaveGrid grid = results::make_wave_grid(sp.speed, s.frequencies.headings, s.frequencies.omega_wave, s.g());
-  frequency::WaveResults wave = frequency::wave_results(solver, grid, &log);
+  frequency::WaveResults wave = frequency::wave_results(
+      [&solvers](double omega, std::span<const frequency::IncidentWave> waves) {
+        return solvers.at(omega).solve(omega, waves);
+      },
+      grid, &log);
   out.timings = wave.timings;
   out.n_frequencies = wave.radiation.n_frequencies() + s.frequencies.omega_radiation.size();
   SpeedCoefficients& k = out.coefficients;
@@ -180,17 +277,28 @@ SpeedSolution solve_speed(const RankineSetup& s, const RestoringAtSpeed& sp, Sol
   if (s.frequencies.omega_radiation.empty()) {
     k.radiation = std::move(wave.radiation);
   } else {
-    k.radiation = radiation_at(solver, s.frequencies.omega_radiation, out.timings, log);
+    k.radiation = radiation_at(solvers, sp.speed, s.frequencies.omega_radiation, out.timings, log);
     k.common_radiation = k.radiation;
   }
   for (const double omega_nd : s.c.free_surface.wave_pattern_omega_nd)
-    for (auto& f : write_wave_pattern(s, solver, sp, omega_nd, out.timings, dir, log)) stage.files.push_back(std::move(f));
+    for (auto& f : write_wave_pattern(s, solvers, sp, omega_nd, out.timings, dir, log)) stage.files.push_back(std::move(f));
+  out.build_seconds = solvers.build_seconds;
+  out.min_fs_panels = solvers.min_fs_panels;
+  out.max_fs_panels = solvers.max_fs_panels;
+  out.condition = std::move(condition);
   return out;
 }
 
 toml::table speed_report(const RestoringAtSpeed& sp, const SpeedSolution& s) {
+  toml::table condition{{"kind", s.condition.name()}, {"reason", s.condition.reason}};
+  if (s.condition.beach()) {
+    condition.insert("beach_width_wavelengths", s.condition.condition.beach_width);
+    condition.insert("beach_strength", s.condition.condition.beach_strength);
+  }
   return toml::table{{"froude", sp.froude},
                      {"speed", sp.speed},
+                     {"radiation_condition", condition},
+                     {"free_surface_panels", toml::array{static_cast<int64_t>(s.min_fs_panels), static_cast<int64_t>(s.max_fs_panels)}},
                      {"encounter_frequencies", static_cast<int64_t>(s.n_frequencies)},
                      {"timings_s", toml::table{{"influence_build", s.build_seconds},
                                                {"assembly", s.timings.assembly},
@@ -214,17 +322,28 @@ toml::table grid_report(const freesurface::FreeSurfaceGrid& grid, const FreeSurf
                      {"largest_panel_side", grid.largest_panel_side()}};
 }
 
-std::vector<std::string> rankine_notes(const RankineSetup& s) {
+std::vector<std::string> rankine_notes(const RankineSetup& s, const std::vector<SpeedCondition>& conditions) {
   const Case& c = s.c;
   std::ostringstream method;
   method << "Rankine panel method in the frequency domain (" << c.run.linearization << " base flow"
          << (s.double_body ? ", m_j by " + c.run.m_terms : std::string()) << "): constant sources on the "
-         << s.p.hull.mesh.n_panels() << " port-half hull panels and the " << s.grid.n_panels()
-         << " port-half free-surface panels, one system per parity (y-even: surge, heave, pitch; y-odd: sway, roll, yaw); "
-         << "radiation condition: free-surface collocation points shifted " << s.grid.options().collocation_shift
-         << " panel upstream, valid for tau = omega U / g > 1/4 (checked for every frequency); forces from the "
-            "linearized pressure rho int (i omega phi + W . grad phi) n_k dS on the hull (pressure form)";
+         << s.p.hull.mesh.n_panels() << " port-half hull panels and the port-half free surface, one system per parity "
+         << "(y-even: surge, heave, pitch; y-odd: sway, roll, yaw); forces from the linearized pressure "
+            "rho int (i omega phi + W . grad phi) n_k dS on the hull (pressure form)";
   std::vector<std::string> notes{method.str()};
+  for (std::size_t k = 0; k < conditions.size() && k < s.c.run.froude.size() + s.c.run.speed.size(); ++k) {
+    const SpeedCondition& sc = conditions[k];
+    std::ostringstream os;
+    os << "speed " << k + 1 << ": radiation condition " << sc.name() << " (" << sc.reason << "): ";
+    if (sc.beach())
+      os << "collocation at the free-surface centroids and a beach (i omega -> i omega + nu) over the outer "
+         << sc.condition.beach_width << " longest wavelength(s), peak nu = " << sc.condition.beach_strength
+         << " omega; a grid per frequency sized by its wavelengths (any tau, zero speed included)";
+    else
+      os << "free-surface collocation points shifted " << s.grid->options().collocation_shift
+         << " panel upstream on the case's grid of " << s.grid->n_panels() << " panels, valid for tau = omega U / g > 1/4";
+    notes.push_back(os.str());
+  }
   if (s.frequencies.default_sweep)
     notes.emplace_back("run.wavelength_ratio absent: lambda/L = 0.3 to 3.0 step 0.1");
   if (s.frequencies.omega_radiation.empty())
@@ -240,6 +359,7 @@ std::vector<std::string> rankine_notes(const RankineSetup& s) {
 }  // namespace
 
 void require_rankine_frequencies(const Case& c, const std::vector<RestoringAtSpeed>& speeds, double length) {
+  if (c.free_surface.radiation_condition != "shifted-collocation") return;  // the beach takes any tau
   const CaseFrequencies f = case_frequencies(c, length);
   const double g = c.environment.g;
   for (const auto& sp : speeds) {
@@ -256,12 +376,12 @@ void require_rankine_frequencies(const Case& c, const std::vector<RestoringAtSpe
     }
     if (!first) continue;
     std::ostringstream os;
-    os << c.path.string() << ": run.method = \"rankine\" at Fr " << sp.froude << " (U = " << sp.speed
-       << " m/s): encounter frequency omega = " << *first << " rad/s (omega sqrt(L/g) = " << *first * std::sqrt(length / g)
-       << ") has tau = omega U / g = " << *first * sp.speed / g << ", not above 1/4 + " << freesurface::tau_margin << " ("
-       << failing << " of " << omegas.size() << " frequencies of this speed); low tau (<= 1/4) and zero speed are not "
-       << "supported yet by the shifted-collocation radiation condition, which cannot represent waves that run "
-          "ahead of the ship: raise the speed or the frequencies, or use run.method = \"strip\"";
+    os << c.path.string() << ": free_surface.radiation_condition = \"shifted-collocation\" at Fr " << sp.froude
+       << " (U = " << sp.speed << " m/s): encounter frequency omega = " << *first
+       << " rad/s (omega sqrt(L/g) = " << *first * std::sqrt(length / g) << ") has tau = omega U / g = "
+       << *first * sp.speed / g << ", not above 1/4 + " << freesurface::tau_margin << " (" << failing << " of "
+       << omegas.size() << " frequencies of this speed): the shifted collocation cannot represent waves that run "
+       << "ahead of the ship; use radiation_condition = \"auto\" or \"beach\"";
     throw InputError(os.str());
   }
 }
@@ -270,15 +390,28 @@ SolverStage run_rankine(const Case& c, const PreparedHull& p, const std::vector<
                         const UnitSpeedBaseFlow* base, const std::filesystem::path& dir, std::ostream& log,
                         toml::table& timings) {
   const auto t0 = Clock::now();
-  const bool double_body = c.run.linearization == "double-body";
-  SEAKEEP_REQUIRE(!double_body || (base != nullptr && base->solution),
+  // At zero speed the double-body flow is absent (there is none) and both linearizations coincide.
+  const bool double_body = c.run.linearization == "double-body" && base != nullptr && base->solution;
+  double top_speed = 0.0;
+  for (const auto& sp : speeds) top_speed = std::max(top_speed, sp.speed);
+  SEAKEEP_REQUIRE(c.run.linearization != "double-body" || top_speed == 0.0 || double_body,
                   "run.method = \"rankine\" with the double-body linearization needs the double-body flow");
+  const CaseFrequencies frequencies = case_frequencies(c, p.reference_length);
+  std::vector<SpeedCondition> conditions;
+  bool any_shifted = false;
+  for (const auto& sp : speeds) {
+    conditions.push_back(speed_condition(c, frequencies, p.reference_length, sp.speed));
+    any_shifted = any_shifted || !conditions.back().beach();
+  }
   freesurface::Waterline waterline = freesurface::waterline_of(p.hull.mesh);
-  freesurface::FreeSurfaceGrid grid = free_surface_grid(c, waterline);
-  const RankineSetup setup{c, p, case_frequencies(c, p.reference_length), std::move(waterline), std::move(grid),
+  std::optional<freesurface::FreeSurfaceGrid> grid;
+  if (any_shifted) grid.emplace(free_surface_grid(c, waterline));
+  const RankineSetup setup{c, p, frequencies, std::move(waterline), std::move(grid),
                            double_body ? base->solution.get() : nullptr};
-  log << "seakeep: rankine: free-surface grid " << setup.grid.n_streamwise() << " x " << setup.grid.n_lines() << " = "
-      << setup.grid.n_panels() << " panels (port half), largest side " << setup.grid.largest_panel_side() << " m\n";
+  if (setup.grid)
+    log << "seakeep: rankine: free-surface grid " << setup.grid->n_streamwise() << " x " << setup.grid->n_lines()
+        << " = " << setup.grid->n_panels() << " panels (port half), largest side " << setup.grid->largest_panel_side()
+        << " m\n";
 
   SolverStage stage;
   std::vector<SpeedCoefficients> coefficients;
@@ -299,15 +432,18 @@ SolverStage run_rankine(const Case& c, const PreparedHull& p, const std::vector<
   }
   const std::string solver = "Rankine panel method, " + c.run.linearization + " linearization";
   for (auto& f : write_wave_responses(c, p, coefficients, solver, dir, log)) stage.files.push_back(std::move(f));
-  stage.notes = rankine_notes(setup);
+  stage.notes = rankine_notes(setup, conditions);
   const std::size_t n_hull = p.hull.mesh.n_panels();
   stage.details = toml::table{{"linearization", c.run.linearization},
                               {"force_form", "pressure"},
                               {"hull_panels", static_cast<int64_t>(n_hull)},
-                              {"free_surface_panels", static_cast<int64_t>(setup.grid.n_panels())},
-                              {"unknowns_per_parity", static_cast<int64_t>(n_hull + setup.grid.n_panels())},
-                              {"grid", grid_report(setup.grid, c.free_surface)},
+                              {"radiation_condition", c.free_surface.radiation_condition},
                               {"speeds", speed_reports}};
+  if (setup.grid) {
+    stage.details.insert("free_surface_panels", static_cast<int64_t>(setup.grid->n_panels()));
+    stage.details.insert("unknowns_per_parity", static_cast<int64_t>(n_hull + setup.grid->n_panels()));
+    stage.details.insert("grid", grid_report(*setup.grid, c.free_surface));
+  }
   if (double_body) stage.details.insert("m_terms", c.run.m_terms);
   timings.insert("rankine", seconds_since(t0));
   return stage;
