@@ -71,9 +71,10 @@ std::size_t intervals(double length, double h) {
   return static_cast<std::size_t>(std::max(1L, std::lround(length / h)));
 }
 
-// Interval lengths covering `length` away from the hull: uniform near h (growth 1), or
-// h growth, h growth^2, ... capped at h_max (> 0), scaled down so that they sum to `length`.
-std::vector<double> outer_intervals(double length, double h, double growth, double h_max) {
+// Interval lengths covering `length` away from the hull: uniform near h (growth 1), or h over
+// the first `start`, then h growth, h growth^2, ... capped at h_max (> 0), scaled so that they
+// sum to `length`.
+std::vector<double> outer_intervals(double length, double h, double growth, double h_max, double start = 0.0) {
   std::vector<double> d;
   if (growth == 1.0) {
     const std::size_t n = intervals(length, h);
@@ -81,6 +82,10 @@ std::vector<double> outer_intervals(double length, double h, double growth, doub
     return d;
   }
   double sum = 0.0, side = h;
+  while (sum + 0.5 * h < std::min(start, length)) {
+    d.push_back(h);
+    sum += h;
+  }
   while (sum < length) {
     side = std::min(side * growth, std::max(h_max, h));
     d.push_back(side);
@@ -136,6 +141,8 @@ FreeSurfaceGrid::FreeSurfaceGrid(const Waterline& wl, const GridOptions& options
 
   SEAKEEP_REQUIRE(options.growth >= 1.0 && options.growth <= 2.0,
                   "free_surface.growth must be in [1, 2] (ratio of successive outer panel sides), got " << options.growth);
+  SEAKEEP_REQUIRE(options.growth_start >= 0.0 && std::isfinite(options.growth_start),
+                  "free_surface.growth_start must be >= 0 ship lengths, got " << options.growth_start);
   SEAKEEP_REQUIRE(options.max_spacing >= 0.0 && std::isfinite(options.max_spacing),
                   "free_surface.max_spacing must be >= 0 ship lengths, got " << options.max_spacing);
 
@@ -144,13 +151,14 @@ FreeSurfaceGrid::FreeSurfaceGrid(const Waterline& wl, const GridOptions& options
   ship_length_ = x_fore - x_aft;
   const double h = nominal_spacing();
   const double h_max = options.max_spacing > 0.0 ? options.max_spacing * ship_length_ : 1e300;
+  const double start = options.growth_start * ship_length_;
 
   // Streamwise nodes: downstream part (built from the stern outward, then reversed), hull part,
   // upstream part.
   if (options.downstream > 0.0) {
     std::vector<double> aft{x_aft};
     append_intervals(aft, x_aft, x_aft - options.downstream * ship_length_,
-                     outer_intervals(options.downstream * ship_length_, h, options.growth, h_max), -1.0);
+                     outer_intervals(options.downstream * ship_length_, h, options.growth, h_max, start), -1.0);
     x_nodes_.assign(aft.rbegin(), aft.rend());
   } else {
     x_nodes_.push_back(x_aft);
@@ -158,7 +166,7 @@ FreeSurfaceGrid::FreeSurfaceGrid(const Waterline& wl, const GridOptions& options
   append_uniform(x_nodes_, x_aft, x_fore, intervals(ship_length_, h));
   if (options.upstream > 0.0)
     append_intervals(x_nodes_, x_fore, x_fore + options.upstream * ship_length_,
-                     outer_intervals(options.upstream * ship_length_, h, options.growth, h_max), 1.0);
+                     outer_intervals(options.upstream * ship_length_, h, options.growth, h_max, start), 1.0);
   n_streamwise_ = x_nodes_.size() - 1;
 
   // Transverse lines: the waterline rows end at y_band = y_max + max(waterline_rows h,
@@ -173,7 +181,7 @@ FreeSurfaceGrid::FreeSurfaceGrid(const Waterline& wl, const GridOptions& options
                                                            << " m must exceed the waterline band, y_max + waterline_rows h = "
                                                            << y_band_ << " m");
   std::vector<double> y_outer{y_band_};
-  append_intervals(y_outer, y_band_, y_side, outer_intervals(y_side - y_band_, h, options.growth, h_max), 1.0);
+  append_intervals(y_outer, y_band_, y_side, outer_intervals(y_side - y_band_, h, options.growth, h_max, start), 1.0);
   const std::size_t n_outer = y_outer.size() - 1;
   n_lines_ = n_waterline_rows_ + n_outer;
 

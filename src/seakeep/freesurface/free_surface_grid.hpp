@@ -82,6 +82,10 @@ struct GridOptions {
   /// Cap of the graded panel side, in ship lengths (0: none). Used with growth > 1 to keep the
   /// outer panels below a fraction of the wavelength. >= 0.
   double max_spacing = 0.0;
+  /// With growth > 1, the outer parts stay at the nominal spacing for this distance from the
+  /// hull part (and from the waterline band), in ship lengths, then grow: at forward speed the
+  /// short waves behind the ship need h there. >= 0.
+  double growth_start = 0.0;
 };
 
 class FreeSurfaceGrid {

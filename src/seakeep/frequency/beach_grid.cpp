@@ -31,13 +31,19 @@ freesurface::GridOptions beach_grid_options(const freesurface::Waterline& waterl
   SEAKEEP_REQUIRE(s.panels_per_length >= 1.0, "beach grid: panels_per_length must be >= 1, got " << s.panels_per_length);
   SEAKEEP_REQUIRE(s.panels_per_wavelength >= 4.0,
                   "beach grid: panels_per_wavelength must be >= 4, got " << s.panels_per_wavelength);
+  SEAKEEP_REQUIRE(s.uniform_lengths >= 0.0, "beach grid: uniform_lengths must be >= 0, got " << s.uniform_lengths);
   SEAKEEP_REQUIRE(s.margin >= 0.0 && s.min_margin_lengths >= 0.0,
                   "beach grid: margins must be >= 0, got " << s.margin << " wavelengths and " << s.min_margin_lengths << " L");
   const double length = waterline.x.back() - waterline.x.front();
-  const GeneratedWavelengths lambda = generated_wavelengths(omega, speed, g);
-  const double h = std::min(length / s.panels_per_length, lambda.shortest / s.panels_per_wavelength);
-  const double h_max = speed == 0.0 ? std::max(h, lambda.shortest / s.panels_per_wavelength) : h;
-  const double width = beach_width_at(condition, omega, speed, g);
+  GeneratedWavelengths lambda = generated_wavelengths(omega, speed, g);
+  lambda.longest = beach_wavelength(condition, omega, speed, g, length);
+  lambda.shortest = std::min(lambda.shortest, lambda.longest);
+  // At forward speed the short downstream wave (2 pi / k2, 2 pi U^2 / g as omega -> 0) is as
+  // under-resolved by panels_per_length as on the shifted-collocation grid (the resolution check
+  // says so); resolving it would take 60-130 panels per length at Fr 0.2.
+  const double h = std::min(length / s.panels_per_length, lambda.longest / s.panels_per_wavelength);
+  const double h_max = std::max(h, lambda.longest / s.panels_per_wavelength);
+  const double width = beach_width_at(condition, omega, speed, g, length);
   const double margin = std::max(s.margin * lambda.longest, s.min_margin_lengths * length);
   // The band ends at y_max + max(rows h, 0.2 L) (free_surface_grid.hpp); the side adds the margin
   // and the beach to it, plus one outer panel of slack so the zone stays clear of the band.
@@ -52,6 +58,7 @@ freesurface::GridOptions beach_grid_options(const freesurface::Waterline& waterl
   o.collocation_shift = 0.0;
   o.growth = s.growth;
   o.max_spacing = h_max / length;
+  o.growth_start = speed > 0.0 ? s.uniform_lengths : 0.0;
   return o;
 }
 

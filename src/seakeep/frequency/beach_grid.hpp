@@ -5,12 +5,13 @@
 /// The free-surface grid of the beach radiation condition at one encounter frequency
 /// (docs/theory/zero-speed.md): the wavelengths set the extent and the outer spacing, so each
 /// frequency gets its own grid. Around the hull the spacing is the hull's, h = min(L /
-/// panels_per_length, lambda_short / panels_per_wavelength); away from it the panels grow by
-/// `growth` per panel up to lambda_short / panels_per_wavelength at zero speed (the ring wave is
-/// the only one) and stay at h at forward speed (the short downstream wave 2 pi / k2 runs
-/// everywhere behind the ship). Beyond the waterline band an undamped margin of `margin`
-/// longest wavelengths (at least min_margin_lengths L) separates the hull from the beach, whose
-/// width is the condition's beach_width longest wavelengths.
+/// panels_per_length, lambda_long / panels_per_wavelength); away from it the panels grow by
+/// `growth` per panel up to lambda_long / panels_per_wavelength (at zero speed the ring wave is
+/// the only one: lambda_short = lambda_long). At forward speed the grid keeps h over
+/// `uniform_lengths` L around the hull first, where the short downstream wave 2 pi / k2 runs.
+/// Beyond the waterline band an undamped margin of `margin` longest wavelengths (at least
+/// min_margin_lengths L) separates the hull from the beach, whose width is the condition's
+/// beach_width longest wavelengths (beach_wavelength: capped at forward speed).
 
 #pragma once
 
@@ -21,10 +22,11 @@ namespace seakeep::frequency {
 
 struct BeachGridSettings {
   double panels_per_length = 20.0;      ///< streamwise panels per ship length at the hull (at least), >= 1
-  double panels_per_wavelength = 10.0;  ///< panels per shortest generated wavelength (largest side), >= 4
+  double panels_per_wavelength = 10.0;  ///< panels per longest generated wavelength (largest side), >= 4
   double margin = 0.5;                  ///< undamped distance from the band to the beach [longest wavelengths], >= 0
   double min_margin_lengths = 0.5;      ///< ... but at least this many ship lengths, >= 0
   double growth = 1.1;                  ///< ratio of successive outer panel sides, in [1, 2]
+  double uniform_lengths = 1.0;         ///< at U > 0: the uniform region around the hull [L], >= 0
   int waterline_rows = 4;               ///< as GridOptions
 };
 

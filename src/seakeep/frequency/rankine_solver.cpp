@@ -144,11 +144,17 @@ BaseFlowSamples double_body_samples(const baseflow::DoubleBodyFlow& flow, const 
   return out;
 }
 
-double beach_width_at(const RadiationCondition& condition, double omega, double speed, double g) {
-  SEAKEEP_REQUIRE(omega > 0.0 && speed >= 0.0, "beach width needs omega > 0 and U >= 0, got " << omega << " rad/s, "
-                                                                                             << speed << " m/s");
+double beach_wavelength(const RadiationCondition& condition, double omega, double speed, double g, double ship_length) {
+  SEAKEEP_REQUIRE(omega > 0.0 && speed >= 0.0 && ship_length >= 0.0,
+                  "beach width needs omega > 0, U >= 0 and L >= 0, got " << omega << " rad/s, " << speed << " m/s, "
+                                                                          << ship_length << " m");
   const double k = speed > 0.0 ? freesurface::downstream_wavenumbers(omega, speed, g).first : omega * omega / g;
-  return condition.beach_width * 2.0 * std::numbers::pi / k;
+  const double lambda = 2.0 * std::numbers::pi / k;
+  return speed > 0.0 && ship_length > 0.0 ? std::min(lambda, condition.wavelength_cap * ship_length) : lambda;
+}
+
+double beach_width_at(const RadiationCondition& condition, double omega, double speed, double g, double ship_length) {
+  return condition.beach_width * beach_wavelength(condition, omega, speed, g, ship_length);
 }
 
 RankineSolver::RankineSolver(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid, double speed,
@@ -184,9 +190,10 @@ RankineSolver::RankineSolver(const mesh::PanelMesh& hull, const freesurface::Fre
                                                    << collocation_shift_);
     SEAKEEP_REQUIRE(radiation_condition_.beach_width > 0.0 && radiation_condition_.beach_strength > 0.0 &&
                         std::isfinite(radiation_condition_.beach_width) &&
-                        std::isfinite(radiation_condition_.beach_strength),
-                    "beach width (wavelengths) and strength (nu_max / omega) must be > 0, got "
-                        << radiation_condition_.beach_width << " and " << radiation_condition_.beach_strength);
+                        std::isfinite(radiation_condition_.beach_strength) && radiation_condition_.wavelength_cap > 0.0,
+                    "beach width (wavelengths), strength (nu_max / omega) and wavelength cap (ship lengths) must be > 0, got "
+                        << radiation_condition_.beach_width << ", " << radiation_condition_.beach_strength << " and "
+                        << radiation_condition_.wavelength_cap);
     beach_ = freesurface::beach_geometry(grid);
   }
   const auto t0 = Clock::now();
@@ -351,7 +358,7 @@ Eigen::VectorXd RankineSolver::surface_damping(double omega) const {
     return {};
   }
   SEAKEEP_REQUIRE(omega > 0.0 && std::isfinite(omega), "encounter frequency must be > 0, got " << omega << " rad/s");
-  const double width = beach_width_at(radiation_condition_, omega, flow_.speed, env_.g);
+  const double width = beach_width_at(radiation_condition_, omega, flow_.speed, env_.g, beach_.ship_length);
   try {
     return freesurface::beach_profile(beach_, width, radiation_condition_.beach_strength * omega);
   } catch (const InputError& e) {

@@ -83,10 +83,22 @@ struct RadiationCondition {
   RadiationConditionKind kind = RadiationConditionKind::shifted_collocation;
   double beach_width = 1.0;     ///< [longest wavelengths], > 0
   double beach_strength = 1.0;  ///< nu_max / omega [-], > 0
+  /// At U > 0 the longest wavelength the zone is sized for, in ship lengths: as omega -> 0 at
+  /// speed the long wave 2 pi / k1 grows without bound (following seas meet omega -> 0 near
+  /// lambda = 2 pi U^2 / g) while its share of the radiated energy vanishes; longer waves are
+  /// damped less (docs/theory/zero-speed.md). At zero speed the ring wave carries all the
+  /// damping: no cap.
+  double wavelength_cap = 4.0;
 };
 
-/// The beach's zone width [m] at encounter frequency omega [rad/s] and speed U [m/s] >= 0.
-[[nodiscard]] double beach_width_at(const RadiationCondition& condition, double omega, double speed, double g);
+/// The longest generated wavelength the beach is sized for at encounter frequency omega
+/// [rad/s], speed U [m/s] >= 0, ship length L [m] (the cap applies at U > 0; none for L = 0) [m].
+[[nodiscard]] double beach_wavelength(const RadiationCondition& condition, double omega, double speed, double g,
+                                      double ship_length = 0.0);
+
+/// The beach's zone width [m]: beach_width x beach_wavelength.
+[[nodiscard]] double beach_width_at(const RadiationCondition& condition, double omega, double speed, double g,
+                                    double ship_length = 0.0);
 
 /// Where the hull rows impose the body condition (and the forces sample phi).
 enum class HullCollocation {

@@ -260,7 +260,23 @@ SpeedSolution solve_speed(const RankineSetup& s, const RestoringAtSpeed& sp, Sol
   log << "seakeep: rankine: Fr " << sp.froude << " (U = " << sp.speed << " m/s): radiation condition " << condition.name()
       << " (" << condition.reason << "); building the influence blocks\n";
   SpeedSolvers solvers(s, sp, condition, log);
-  if (!condition.beach()) check_speed_resolution(s, sp, stage, log);
+  if (!condition.beach()) {
+    check_speed_resolution(s, sp, stage, log);
+    // Measured on Journee III at Fr 0.2 (docs/theory/zero-speed.md): on the thesis's grid the
+    // shifted collocation departs from the beach by > 20 % at tau = 0.5 and agrees within 2 %
+    // from tau = 0.6 up.
+    constexpr double reliable_tau = 0.6;
+    const double omega = encounter_frequencies(s.c, s.frequencies, s.length(), sp.speed).front();
+    const double tau = omega * sp.speed / s.g();
+    if (tau < reliable_tau) {
+      const std::string line = "rankine at Fr " + format_double(sp.froude) + ": tau = " + format_double(tau) +
+                               " at omega = " + format_double(omega) +
+                               " rad/s is below 0.6, where the shifted collocation was measured unreliable "
+                               "(docs/theory/zero-speed.md); free_surface.radiation_condition = \"beach\" treats it";
+      log << "seakeep: warning: " << line << "\n";
+      stage.warnings.push_back(line);
+    }
+  }
   SpeedSolution out;
   const results::WaveGrid grid = results::make_wave_grid(sp.speed, s.frequencies.headings, s.frequencies.omega_wave, s.g());
   frequency::WaveResults wave = frequency::wave_results(
