@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <numbers>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace {
@@ -112,6 +113,15 @@ int main(int argc, char** argv) {
       run(s, {0.3, 1.0, 2.0}, "hull mesh");
       s.collocation = frequency::HullCollocation::centroid;
       run(s, {0.3, 1.0, 2.0}, "hull mesh");
+    }
+  }
+  if (study == "high") {  // the short-wave end on finer meshes
+    for (const auto& [nl, ng, ppl] : {std::tuple{48, 16, 20.0}, std::tuple{32, 12, 30.0}, std::tuple{48, 16, 30.0}}) {
+      Setting s = base;
+      s.hull_length = nl;
+      s.hull_girth = ng;
+      s.grid.panels_per_length = ppl;
+      run(s, {2.5, 3.0}, "short waves");
     }
   }
   if (study == "ci") {  // the cheap setting of tests/validation/zero_speed/test_hemisphere.cpp
