@@ -124,6 +124,17 @@ int main(int argc, char** argv) {
       run(s, {2.5, 3.0}, "short waves");
     }
   }
+  if (study == "high-beach") {  // the short-wave end: outer resolution and the zone
+    Setting s = base;
+    s.grid.panels_per_wavelength = 20.0;
+    run(s, {2.5, 3.0}, "short waves, outer spacing");
+    s = base;
+    s.condition.beach_width = 2.0;
+    run(s, {2.5, 3.0}, "short waves, beach width");
+    s = base;
+    s.condition.beach_strength = 0.5;
+    run(s, {2.5, 3.0}, "short waves, beach strength");
+  }
   if (study == "ci") {  // the cheap setting of tests/validation/zero_speed/test_hemisphere.cpp
     Setting s = base;
     s.hull_length = 24;
