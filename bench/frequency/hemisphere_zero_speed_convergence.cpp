@@ -30,6 +30,7 @@ constexpr double a = 1.0;  // radius [m]
 
 struct Setting {
   int hull_length = 32, hull_girth = 12;
+  bool cluster_ends = true;  // false with hull_length = panels_per_length: the grid meets the hull's waterline vertices
   frequency::HullCollocation collocation = frequency::HullCollocation::panel_average;
   frequency::BeachGridSettings grid;
   frequency::RadiationCondition condition{frequency::RadiationConditionKind::beach, 1.0, 1.0};
@@ -39,7 +40,8 @@ void run(const Setting& s, const std::vector<double>& kas, const char* label) {
   const Environment env;
   const hull::Sphere body(a, Eigen::Vector3d::Zero(), hull::RevolutionPart::below_waterline);
   const mesh::PanelMesh hull =
-      mesh::mesh_body_of_revolution(body, {.panels_length = s.hull_length, .panels_girth = s.hull_girth});
+      mesh::mesh_body_of_revolution(body, {.panels_length = s.hull_length, .panels_girth = s.hull_girth,
+                                           .cluster_ends = s.cluster_ends});
   const freesurface::Waterline wl = freesurface::waterline_of(hull);
   const double mass = 2.0 / 3.0 * std::numbers::pi * env.rho * a * a * a;
   std::printf("# %s: hull %d x %d (%zu panels, %s), spacing %.3g a (hull), %.3g per wavelength, margin %.3g wavelengths, "
@@ -122,6 +124,15 @@ int main(int argc, char** argv) {
       s.hull_girth = ng;
       s.grid.panels_per_length = ppl;
       run(s, {2.5, 3.0}, "short waves");
+    }
+  }
+  if (study == "matched") {  // the grid's first line on the hull's waterline polygon (no gaps)
+    for (const int n : {20, 30}) {
+      Setting s = base;
+      s.hull_length = n;
+      s.cluster_ends = false;
+      s.grid.panels_per_length = n;
+      run(s, {1.0, 2.0, 3.0}, "matched waterline");
     }
   }
   if (study == "high-beach") {  // the short-wave end: outer resolution and the zone
