@@ -281,14 +281,14 @@ ResolutionReport check_resolution(const FreeSurfaceGrid& grid, double omega, dou
 
 void require_supercritical(double omega, double speed, double g) {
   SEAKEEP_REQUIRE(speed > 0.0, "the shifted-collocation radiation condition needs forward speed U > 0, got "
-                                   << speed << " m/s; zero speed needs another radiation condition (not implemented)");
+                                   << speed << " m/s; at zero speed use the beach radiation condition (docs/theory/zero-speed.md)");
   const double tau = omega * speed / g;
   SEAKEEP_REQUIRE(tau > 0.25 + tau_margin,
                   "tau = omega U / g = " << tau << " (omega = " << omega << " rad/s, U = " << speed
                                          << " m/s) must exceed 1/4 + " << tau_margin
                                          << ": below it waves run ahead of the ship and the shifted-collocation "
                                             "radiation condition gives wrong fields (equation sheet 5.3); "
-                                            "low-tau runs wait for their own radiation condition");
+                                            "use the beach radiation condition (docs/theory/zero-speed.md)");
 }
 
 }  // namespace seakeep::freesurface
