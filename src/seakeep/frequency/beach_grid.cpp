@@ -7,21 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace seakeep::frequency {
-
-GeneratedWavelengths generated_wavelengths(double omega, double speed, double g) {
-  SEAKEEP_REQUIRE(omega > 0.0 && speed >= 0.0 && g > 0.0,
-                  "wavelengths need omega > 0, U >= 0, g > 0, got " << omega << " rad/s, " << speed << " m/s, " << g);
-  constexpr double two_pi = 2.0 * std::numbers::pi;
-  if (speed == 0.0) {
-    const double lambda = two_pi * g / (omega * omega);
-    return {lambda, lambda};
-  }
-  const auto [k1, k2] = freesurface::downstream_wavenumbers(omega, speed, g);
-  return {two_pi / k2, two_pi / k1};
-}
 
 freesurface::GridOptions beach_grid_options(const freesurface::Waterline& waterline, double omega, double speed,
                                             double g, const RadiationCondition& condition,
@@ -35,16 +22,15 @@ freesurface::GridOptions beach_grid_options(const freesurface::Waterline& waterl
   SEAKEEP_REQUIRE(s.margin >= 0.0 && s.min_margin_lengths >= 0.0,
                   "beach grid: margins must be >= 0, got " << s.margin << " wavelengths and " << s.min_margin_lengths << " L");
   const double length = waterline.x.back() - waterline.x.front();
-  GeneratedWavelengths lambda = generated_wavelengths(omega, speed, g);
-  lambda.longest = beach_wavelength(condition, omega, speed, g, length);
-  lambda.shortest = std::min(lambda.shortest, lambda.longest);
-  // At forward speed the short downstream wave (2 pi / k2, 2 pi U^2 / g as omega -> 0) is as
-  // under-resolved by panels_per_length as on the shifted-collocation grid (the resolution check
-  // says so); resolving it would take 60-130 panels per length at Fr 0.2.
-  const double h = std::min(length / s.panels_per_length, lambda.longest / s.panels_per_wavelength);
-  const double h_max = std::max(h, lambda.longest / s.panels_per_wavelength);
-  const double width = beach_width_at(condition, omega, speed, g, length);
-  const double margin = std::max(s.margin * lambda.longest, s.min_margin_lengths * length);
+  // The longest wave the zone is sized for (capped at speed) sets the outer spacing, the margin and
+  // the zone. At forward speed the short downstream wave (2 pi / k2, 2 pi U^2 / g as omega -> 0)
+  // is as under-resolved by panels_per_length as on the shifted-collocation grid (the resolution
+  // check says so); resolving it would take 60-130 panels per length at Fr 0.2.
+  const double lambda = beach_wavelength(condition, omega, speed, g, length);
+  const double h_max = lambda / s.panels_per_wavelength;
+  const double h = std::min(length / s.panels_per_length, h_max);
+  const double width = condition.beach_width * lambda;
+  const double margin = std::max(s.margin * lambda, s.min_margin_lengths * length);
   // The band ends at y_max + max(rows h, 0.2 L) (free_surface_grid.hpp); the side adds the margin
   // and the beach to it, plus one outer panel of slack so the zone stays clear of the band.
   const double y_max = *std::max_element(waterline.y.begin(), waterline.y.end());

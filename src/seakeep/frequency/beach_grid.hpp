@@ -30,15 +30,6 @@ struct BeachGridSettings {
   int waterline_rows = 4;               ///< as GridOptions
 };
 
-/// Shortest and longest wavelength generated at encounter frequency omega [rad/s] > 0 and speed
-/// U [m/s] >= 0 [m]: 2 pi g / omega^2 for both at U = 0; 2 pi / k2 and 2 pi / k1 (head-on
-/// downstream waves, freesurface::downstream_wavenumbers) at U > 0.
-struct GeneratedWavelengths {
-  double shortest = 0.0;
-  double longest = 0.0;
-};
-[[nodiscard]] GeneratedWavelengths generated_wavelengths(double omega, double speed, double g);
-
 /// Grid options (collocation_shift 0) for the beach at encounter frequency omega [rad/s], speed
 /// U [m/s] around `waterline` (ship length L = its x extent).
 /// @throws InputError for invalid settings, naming the value.

@@ -145,12 +145,12 @@ BaseFlowSamples double_body_samples(const baseflow::DoubleBodyFlow& flow, const 
 }
 
 double beach_wavelength(const RadiationCondition& condition, double omega, double speed, double g, double ship_length) {
-  SEAKEEP_REQUIRE(omega > 0.0 && speed >= 0.0 && ship_length >= 0.0,
-                  "beach width needs omega > 0, U >= 0 and L >= 0, got " << omega << " rad/s, " << speed << " m/s, "
-                                                                          << ship_length << " m");
+  SEAKEEP_REQUIRE(omega > 0.0 && speed >= 0.0 && ship_length > 0.0,
+                  "beach width needs omega > 0, U >= 0 and L > 0, got " << omega << " rad/s, " << speed << " m/s, "
+                                                                         << ship_length << " m");
   const double k = speed > 0.0 ? freesurface::downstream_wavenumbers(omega, speed, g).first : omega * omega / g;
   const double lambda = 2.0 * std::numbers::pi / k;
-  return speed > 0.0 && ship_length > 0.0 ? std::min(lambda, condition.wavelength_cap * ship_length) : lambda;
+  return speed > 0.0 ? std::min(lambda, condition.wavelength_cap * ship_length) : lambda;
 }
 
 double beach_width_at(const RadiationCondition& condition, double omega, double speed, double g, double ship_length) {

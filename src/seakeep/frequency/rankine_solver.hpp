@@ -92,13 +92,13 @@ struct RadiationCondition {
 };
 
 /// The longest generated wavelength the beach is sized for at encounter frequency omega
-/// [rad/s], speed U [m/s] >= 0, ship length L [m] (the cap applies at U > 0; none for L = 0) [m].
+/// [rad/s], speed U [m/s] >= 0, ship length L [m] > 0 (the cap applies at U > 0) [m].
 [[nodiscard]] double beach_wavelength(const RadiationCondition& condition, double omega, double speed, double g,
-                                      double ship_length = 0.0);
+                                      double ship_length);
 
 /// The beach's zone width [m]: beach_width x beach_wavelength.
 [[nodiscard]] double beach_width_at(const RadiationCondition& condition, double omega, double speed, double g,
-                                    double ship_length = 0.0);
+                                    double ship_length);
 
 /// Where the hull rows impose the body condition (and the forces sample phi).
 enum class HullCollocation {

@@ -10,12 +10,9 @@
 /// ("Zero speed"; bench/frequency/hemisphere_zero_speed_convergence.cpp); here two frequencies
 /// near the damping peak of each mode keep the test to seconds.
 
+#include "zero_speed_identities.hpp"
+
 #include "seakeep/analytic/floating_hemisphere.hpp"
-#include "seakeep/freesurface/free_surface_grid.hpp"
-#include "seakeep/frequency/beach_grid.hpp"
-#include "seakeep/frequency/rankine_solver.hpp"
-#include "seakeep/hull/body_of_revolution.hpp"
-#include "seakeep/mesh/hull_meshing.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,10 +20,10 @@
 #include <cstdio>
 #include <numbers>
 
-namespace seakeep::frequency {
+namespace seakeep::frequency::zero_speed {
 namespace {
 
-constexpr double a = 1.0;  // radius [m]
+constexpr double a = 1.0;  // radius [m] (zero_speed_identities.hpp's hemisphere)
 
 // The tolerance, 3 %. On this mesh (32 x 12 panels on the half hemisphere, panel-averaged
 // collocation, 20 free-surface panels per diameter at the hull, growth 1.2) the errors measured
@@ -35,24 +32,17 @@ constexpr double a = 1.0;  // radius [m]
 constexpr double tolerance = 0.03;
 
 TEST(FloatingHemisphere, HeaveAndSurgeAgainstHulmeWithTheBeach) {
-  const Environment env;
-  const hull::Sphere body(a, Vec3::Zero(), hull::RevolutionPart::below_waterline);
-  const mesh::PanelMesh hull = mesh::mesh_body_of_revolution(body, {.panels_length = 32, .panels_girth = 12});
-  const freesurface::Waterline wl = freesurface::waterline_of(hull);
-  const RadiationCondition beach{RadiationConditionKind::beach, 1.0, 1.0};
-  const double mass = 2.0 / 3.0 * std::numbers::pi * env.rho * std::pow(a, 3);
   for (const double ka : {1.0, 2.0}) {
-    const double omega = std::sqrt(ka * env.g / a);
-    const freesurface::FreeSurfaceGrid grid(wl, beach_grid_options(wl, omega, 0.0, env.g, beach, {.growth = 1.2}));
-    const RankineSolver solver(hull, grid, 0.0, env, Vec3::Zero(), ForceForm::pressure, beach,
-                               HullCollocation::panel_average);
-    const auto c = solver.radiation(omega);
+    const Case c = make_case(Body::hemisphere, {32, 12}, hemisphere_omega(ka, Environment{}.g), {.growth = 1.2});
+    const double omega = c.omega;
+    const double mass = 2.0 / 3.0 * std::numbers::pi * c.env.rho * std::pow(a, 3);
+    const auto r = c.solver.radiation(omega);
     const auto heave = analytic::hemisphere_heave(ka);
     const auto surge = analytic::hemisphere_surge(ka);
-    const double a33 = c.added_mass(2, 2) / mass, b33 = c.damping(2, 2) / (mass * omega);
-    const double a11 = c.added_mass(0, 0) / mass, b11 = c.damping(0, 0) / (mass * omega);
+    const double a33 = r.added_mass(2, 2) / mass, b33 = r.damping(2, 2) / (mass * omega);
+    const double a11 = r.added_mass(0, 0) / mass, b11 = r.damping(0, 0) / (mass * omega);
     std::printf("Ka %.1f (%zu free-surface panels): a33 %.4f (Hulme %.4f)  b33 %.4f (%.4f)  a11 %.4f (%.4f)  b11 %.4f (%.4f)\n",
-                ka, grid.n_panels(), a33, heave.added_mass, b33, heave.damping, a11, surge.added_mass, b11,
+                ka, c.grid.n_panels(), a33, heave.added_mass, b33, heave.damping, a11, surge.added_mass, b11,
                 surge.damping);
     EXPECT_NEAR(a33 / heave.added_mass, 1.0, tolerance) << "Ka " << ka;
     EXPECT_NEAR(b33 / heave.damping, 1.0, tolerance) << "Ka " << ka;
@@ -62,4 +52,4 @@ TEST(FloatingHemisphere, HeaveAndSurgeAgainstHulmeWithTheBeach) {
 }
 
 }  // namespace
-}  // namespace seakeep::frequency
+}  // namespace seakeep::frequency::zero_speed

@@ -154,7 +154,7 @@ inline double nearest(const std::vector<double>& centres, double target) {
 /// The port half of the box (the integrand of one mode is y-even for either parity: double it).
 inline ControlBox control_box(const Case& c, const BoxQuadrature& q) {
   const auto& g = c.grid;
-  const double width = beach_width_at(c.condition, c.omega, 0.0, c.env.g);
+  const double width = beach_width_at(c.condition, c.omega, 0.0, c.env.g, g.ship_length());
   const double k = c.omega * c.omega / c.env.g;
   const double lambda = 2 * pi / k;
   const auto& xn = g.x_nodes();
