@@ -1,0 +1,272 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: The seakeep authors
+
+#include "seakeep/linalg/gmres.hpp"
+
+#include "seakeep/core/error.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <cstddef>
+#include <limits>
+
+namespace seakeep::linalg {
+
+namespace {
+
+using Complex = std::complex<double>;
+using Eigen::Index;
+
+// Krylov state of one right-hand side within a restart cycle.
+struct Column {
+  Index index = 0;       // column of b and x
+  double b_norm = 0.0;   // ||b_c||
+  MatrixXc v;            // n x (m + 1) orthonormal basis
+  MatrixXc h;            // (m + 1) x m Hessenberg matrix, rotated to upper triangular in place
+  Eigen::VectorXd c;     // Givens cosines
+  Eigen::VectorXcd s;    // Givens sines
+  Eigen::VectorXcd g;    // rotated beta e1; |g(j + 1)| is the residual norm after step j
+  int steps = 0;         // Krylov steps of the current cycle that enter the update
+  bool done = false;     // the current cycle has ended for this column
+};
+
+void apply_checked(const LinearOperator& op, const MatrixXc& in, MatrixXc& out, const char* what) {
+  op(in, out);
+  SEAKEEP_REQUIRE(out.rows() == in.rows() && out.cols() == in.cols(),
+                  "gmres: " << what << " returned a " << out.rows() << " x " << out.cols()
+                            << " block for a " << in.rows() << " x " << in.cols() << " input");
+  SEAKEEP_REQUIRE(out.allFinite(), "gmres: " << what << " returned non-finite values");
+}
+
+// One Arnoldi step j for column `col` with w = A M^{-1} v_j: CGS2 against v_0..v_j (two passes
+// keep the basis orthogonal to rounding even when w is nearly in its span, at BLAS-2 speed), then
+// the previous rotations and a new one on column j of H. Returns the residual estimate |g(j+1)|.
+// Does not throw (it runs inside a parallel loop).
+double arnoldi_step(Column& col, Index j, Eigen::Ref<Eigen::VectorXcd> w) {
+  const double w_norm0 = w.norm();
+  const auto basis = col.v.leftCols(j + 1);
+  Eigen::VectorXcd hcol = basis.adjoint() * w;
+  w.noalias() -= basis * hcol;
+  const Eigen::VectorXcd correction = basis.adjoint() * w;
+  w.noalias() -= basis * correction;
+  hcol += correction;
+  const double h_next = w.norm();
+  col.h.col(j).head(j + 1) = hcol;
+  col.h(j + 1, j) = h_next;
+  // Lucky breakdown: w lies in the span of the basis (to rounding), the Krylov space is invariant
+  // and the least-squares solution below is exact; v_{j+1} is never used.
+  const bool breakdown = !(h_next > 8.0 * std::numeric_limits<double>::epsilon() * w_norm0);
+  if (!breakdown) col.v.col(j + 1) = w / h_next;
+
+  for (Index i = 0; i < j; ++i) {
+    const Complex hi = col.h(i, j);
+    const Complex hi1 = col.h(i + 1, j);
+    col.h(i, j) = col.c(i) * hi + col.s(i) * hi1;
+    col.h(i + 1, j) = -std::conj(col.s(i)) * hi + col.c(i) * hi1;
+  }
+  // Complex Givens rotation G = [c s; -conj(s) c], c real, zeroing h(j+1, j):
+  // c = |a|/t, s = (a/|a|) conj(b)/t with t = sqrt(|a|^2 + |b|^2).
+  const Complex a = col.h(j, j);
+  const Complex b = col.h(j + 1, j);
+  const double t = std::hypot(std::abs(a), std::abs(b));
+  if (t == 0.0) {
+    // A M^{-1} is singular on the Krylov space: keep the steps before this one.
+    col.steps = static_cast<int>(j);
+    col.done = true;
+    return std::abs(col.g(j));
+  }
+  const Complex phase = std::abs(a) == 0.0 ? Complex(1.0) : a / std::abs(a);
+  col.c(j) = std::abs(a) / t;
+  col.s(j) = phase * std::conj(b) / t;
+  col.h(j, j) = phase * t;
+  col.h(j + 1, j) = 0.0;
+  const Complex gj = col.g(j);
+  col.g(j) = col.c(j) * gj;
+  col.g(j + 1) = -std::conj(col.s(j)) * gj;
+  col.steps = static_cast<int>(j + 1);
+  if (breakdown) col.done = true;
+  return std::abs(col.g(j + 1));
+}
+
+}  // namespace
+
+bool GmresReport::converged() const {
+  return std::all_of(columns.begin(), columns.end(), [](const ColumnReport& c) { return c.converged; });
+}
+
+int GmresReport::max_iterations() const {
+  int most = 0;
+  for (const auto& c : columns) most = std::max(most, c.iterations);
+  return most;
+}
+
+double GmresReport::max_residual() const {
+  double most = 0.0;
+  for (const auto& c : columns) most = std::max(most, c.relative_residual);
+  return most;
+}
+
+GmresReport gmres(const LinearOperator& a, const LinearOperator& preconditioner, const MatrixXc& b,
+                  MatrixXc& x, const GmresOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  SEAKEEP_REQUIRE(static_cast<bool>(a), "gmres: the operator A is empty");
+  SEAKEEP_REQUIRE(std::isfinite(options.tolerance) && options.tolerance > 0.0,
+                  "gmres: tolerance must be finite and > 0, got " << options.tolerance);
+  SEAKEEP_REQUIRE(options.restart >= 1, "gmres: restart must be >= 1, got " << options.restart);
+  SEAKEEP_REQUIRE(options.max_iterations >= 0,
+                  "gmres: max_iterations must be >= 0, got " << options.max_iterations);
+  SEAKEEP_REQUIRE(b.allFinite(), "gmres: the right-hand side has non-finite entries");
+  const Index n = b.rows();
+  const Index n_rhs = b.cols();
+  if (x.size() == 0) {
+    x = MatrixXc::Zero(n, n_rhs);
+  } else {
+    SEAKEEP_REQUIRE(x.rows() == n && x.cols() == n_rhs,
+                    "gmres: the initial guess is " << x.rows() << " x " << x.cols()
+                                                   << ", the right-hand side " << n << " x " << n_rhs);
+    SEAKEEP_REQUIRE(x.allFinite(), "gmres: the initial guess has non-finite entries");
+  }
+  const bool preconditioned = static_cast<bool>(preconditioner);
+  const Index m = options.restart;
+
+  GmresReport report;
+  report.columns.resize(static_cast<std::size_t>(n_rhs));
+  std::vector<Column> cols;
+  for (Index c = 0; c < n_rhs; ++c) {
+    const double norm = b.col(c).norm();
+    if (norm == 0.0) {
+      x.col(c).setZero();
+      report.columns[static_cast<std::size_t>(c)].converged = true;
+      continue;
+    }
+    Column col;
+    col.index = c;
+    col.b_norm = norm;
+    cols.push_back(std::move(col));
+  }
+
+  // residual.col(k) = b - A x for cols[k]; only the columns with a nonzero guess need A.
+  MatrixXc residual(n, static_cast<Index>(cols.size()));
+  {
+    std::vector<std::size_t> guessed;
+    for (std::size_t k = 0; k < cols.size(); ++k) {
+      residual.col(static_cast<Index>(k)) = b.col(cols[k].index);
+      if (!x.col(cols[k].index).isZero(0.0)) guessed.push_back(k);
+    }
+    if (!guessed.empty()) {
+      MatrixXc block(n, static_cast<Index>(guessed.size()));
+      for (std::size_t q = 0; q < guessed.size(); ++q)
+        block.col(static_cast<Index>(q)) = x.col(cols[guessed[q]].index);
+      MatrixXc ax;
+      apply_checked(a, block, ax, "the operator A");
+      ++report.block_applications;
+      for (std::size_t q = 0; q < guessed.size(); ++q)
+        residual.col(static_cast<Index>(guessed[q])) -= ax.col(static_cast<Index>(q));
+    }
+  }
+
+  // Indices into cols (and residual) of the columns still being solved.
+  std::vector<std::size_t> active(cols.size());
+  for (std::size_t k = 0; k < cols.size(); ++k) active[k] = k;
+
+  while (!active.empty()) {
+    // True-residual test, then the columns that go on start a cycle from their residual.
+    std::vector<std::size_t> cycle;
+    for (const std::size_t k : active) {
+      Column& col = cols[k];
+      ColumnReport& rep = report.columns[static_cast<std::size_t>(col.index)];
+      const double beta = residual.col(static_cast<Index>(k)).norm();
+      rep.relative_residual = beta / col.b_norm;
+      if (rep.relative_residual <= options.tolerance) {
+        rep.converged = true;
+        continue;
+      }
+      if (rep.iterations >= options.max_iterations) continue;
+      if (col.v.size() == 0) {
+        col.v.resize(n, m + 1);
+        col.h.resize(m + 1, m);
+        col.c.resize(m);
+        col.s.resize(m);
+        col.g.resize(m + 1);
+      }
+      col.h.setZero();
+      col.g.setZero();
+      col.g(0) = beta;
+      col.v.col(0) = residual.col(static_cast<Index>(k)) / beta;
+      col.steps = 0;
+      col.done = false;
+      cycle.push_back(k);
+    }
+    if (cycle.empty()) break;
+
+    std::vector<std::size_t> iterating = cycle;
+    for (Index j = 0; j < m && !iterating.empty(); ++j) {
+      const auto width = static_cast<Index>(iterating.size());
+      MatrixXc block(n, width);
+      for (Index q = 0; q < width; ++q) block.col(q) = cols[iterating[static_cast<std::size_t>(q)]].v.col(j);
+      MatrixXc z;
+      if (preconditioned) apply_checked(preconditioner, block, z, "the preconditioner");
+      MatrixXc w;
+      apply_checked(a, preconditioned ? z : block, w, "the operator A");
+      ++report.block_applications;
+
+      // The columns' orthogonalizations are independent; thread them only when there are ~4e6
+      // complex multiply-adds or more (milliseconds): below that, waking the team (worse on a
+      // loaded machine) costs more than it saves.
+#ifdef SEAKEEP_WITH_OPENMP
+      const bool parallel = width > 1 && static_cast<double>(width) * static_cast<double>(n) *
+                                                 static_cast<double>(j + 1) >=
+                                             1048576.0;
+#pragma omp parallel for schedule(static) if (parallel)
+#endif
+      for (Index q = 0; q < width; ++q) {
+        Column& col = cols[iterating[static_cast<std::size_t>(q)]];
+        ColumnReport& rep = report.columns[static_cast<std::size_t>(col.index)];
+        const double estimate = arnoldi_step(col, j, w.col(q)) / col.b_norm;
+        ++rep.iterations;
+        if (estimate <= options.tolerance || rep.iterations >= options.max_iterations || j + 1 == m)
+          col.done = true;
+      }
+      std::erase_if(iterating, [&](std::size_t k) { return cols[k].done; });
+    }
+
+    // x += M^{-1} V y with H y = g (upper triangular after the rotations), one block for the cycle.
+    const auto width = static_cast<Index>(cycle.size());
+    MatrixXc update(n, width);
+    for (Index q = 0; q < width; ++q) {
+      const Column& col = cols[cycle[static_cast<std::size_t>(q)]];
+      const Index s = col.steps;
+      if (s == 0) {
+        update.col(q).setZero();
+        continue;
+      }
+      const Eigen::VectorXcd y =
+          col.h.topLeftCorner(s, s).triangularView<Eigen::Upper>().solve(col.g.head(s));
+      update.col(q).noalias() = col.v.leftCols(s) * y;
+    }
+    MatrixXc correction;
+    if (preconditioned) apply_checked(preconditioner, update, correction, "the preconditioner");
+    const MatrixXc& dx = preconditioned ? correction : update;
+    MatrixXc xs(n, width);
+    for (Index q = 0; q < width; ++q) {
+      const Index c = cols[cycle[static_cast<std::size_t>(q)]].index;
+      x.col(c) += dx.col(q);
+      xs.col(q) = x.col(c);
+    }
+    MatrixXc ax;
+    apply_checked(a, xs, ax, "the operator A");
+    ++report.block_applications;
+    for (Index q = 0; q < width; ++q) {
+      const std::size_t k = cycle[static_cast<std::size_t>(q)];
+      residual.col(static_cast<Index>(k)) = b.col(cols[k].index) - ax.col(q);
+    }
+    active = std::move(cycle);
+  }
+
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+}  // namespace seakeep::linalg
