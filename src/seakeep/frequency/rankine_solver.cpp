@@ -7,7 +7,10 @@
 #include "seakeep/baseflow/m_terms.hpp"
 #include "seakeep/core/dense_lu.hpp"
 #include "seakeep/core/error.hpp"
+#include "seakeep/frequency/compressed_influence.hpp"
 #include "seakeep/influence/influence_blocks.hpp"
+#include "seakeep/linalg/gmres.hpp"
+#include "seakeep/linalg/preconditioners.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -159,13 +162,15 @@ double beach_width_at(const RadiationCondition& condition, double omega, double 
 
 RankineSolver::RankineSolver(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid, double speed,
                              Environment environment, Vec3 reference_point, ForceForm force_form,
-                             RadiationCondition radiation_condition, HullCollocation hull_collocation)
+                             RadiationCondition radiation_condition, HullCollocation hull_collocation,
+                             LinearSolverOptions linear_solver)
     : RankineSolver(hull, grid, neumann_kelvin_samples(hull, grid, speed, reference_point), environment,
-                    reference_point, force_form, radiation_condition, hull_collocation) {}
+                    reference_point, force_form, radiation_condition, hull_collocation, linear_solver) {}
 
 RankineSolver::RankineSolver(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid,
                              BaseFlowSamples flow, Environment environment, Vec3 reference_point, ForceForm force_form,
-                             RadiationCondition radiation_condition, HullCollocation hull_collocation)
+                             RadiationCondition radiation_condition, HullCollocation hull_collocation,
+                             LinearSolverOptions linear_solver)
     : n_hull_(hull.n_panels()),
       n_fs_(grid.n_panels()),
       collocation_shift_(grid.options().collocation_shift),
@@ -173,7 +178,8 @@ RankineSolver::RankineSolver(const mesh::PanelMesh& hull, const freesurface::Fre
       radiation_condition_(radiation_condition),
       hull_collocation_(hull_collocation),
       env_(environment),
-      flow_(std::move(flow)) {
+      flow_(std::move(flow)),
+      linear_options_(linear_solver) {
   SEAKEEP_REQUIRE(hull.has_port_starboard_symmetry(),
                   "the Rankine solver needs the port half of a symmetric hull, got '" << hull.name() << "'");
   SEAKEEP_REQUIRE(flow_.speed >= 0.0 && std::isfinite(flow_.speed), "speed must be >= 0 m/s, got " << flow_.speed);
@@ -242,6 +248,14 @@ void RankineSolver::build(const mesh::PanelMesh& hull, const freesurface::FreeSu
   parity_[0].modes = {0, 2, 4};
   parity_[1].modes = {1, 3, 5};
   parity_[1].sign = -1.0;
+  parity_[1].index = 1;
+  const bool compress = linear_options_.kind == LinearSolverKind::compressed ||
+                        (linear_options_.kind == LinearSolverKind::automatic &&
+                         n_hull_ + n_fs_ > linear_options_.automatic_limit);
+  if (compress) {
+    build_compressed(hull, grid, streaming || lateral_flow_);
+    return;
+  }
   for (std::size_t q = 0; q < 2; ++q) {
     Parity& p = parity_[q];
     influence::AssemblyOptions on_hull;
@@ -277,14 +291,11 @@ void RankineSolver::build(const mesh::PanelMesh& hull, const freesurface::FreeSu
   }
 }
 
-RankineSolver::MatrixXc RankineSolver::system(const Parity& p, SurfaceCondition condition, double omega,
-                                              const Eigen::VectorXd& nu) const {
-  const auto nb = static_cast<Eigen::Index>(n_hull_);
+Eigen::Matrix<Complex, Eigen::Dynamic, 7> RankineSolver::surface_coefficients(SurfaceCondition condition, double omega,
+                                                                              const Eigen::VectorXd& nu) const {
   const auto nf = static_cast<Eigen::Index>(n_fs_);
-  const Eigen::Index n = nb + nf;
-  // Coefficients of the blocks in each free-surface row (§5.2), at the row's collocation point.
-  enum Block { z, zero, x, y, xx, xy, yy, n_blocks };
-  Eigen::Matrix<Complex, Eigen::Dynamic, n_blocks> coefficient = Eigen::Matrix<Complex, Eigen::Dynamic, n_blocks>::Zero(nf, n_blocks);
+  enum Block { z, zero, x, y, xx, xy, yy };
+  Eigen::Matrix<Complex, Eigen::Dynamic, 7> coefficient = Eigen::Matrix<Complex, Eigen::Dynamic, 7>::Zero(nf, 7);
   const Complex i_omega(0.0, omega);
   for (Eigen::Index r = 0; r < nf; ++r) {
     const freesurface::SurfaceFlow& f = flow_.surface[row_point_[static_cast<std::size_t>(r)]];
@@ -305,6 +316,16 @@ RankineSolver::MatrixXc RankineSolver::system(const Parity& p, SurfaceCondition 
       }
     }
   }
+  return coefficient;
+}
+
+RankineSolver::MatrixXc RankineSolver::system(const Parity& p, SurfaceCondition condition, double omega,
+                                              const Eigen::VectorXd& nu) const {
+  const auto nb = static_cast<Eigen::Index>(n_hull_);
+  const auto nf = static_cast<Eigen::Index>(n_fs_);
+  const Eigen::Index n = nb + nf;
+  constexpr int n_blocks = 7;
+  const Eigen::Matrix<Complex, Eigen::Dynamic, 7> coefficient = surface_coefficients(condition, omega, nu);
   const std::array<const Eigen::MatrixXd*, n_blocks> blocks{&p.fs_k1z, &p.fs_k0, &p.fs_k1x, &p.fs_k1y,
                                                             &p.fs_k2xx, &p.fs_k2xy, &p.fs_k2yy};
   MatrixXc a(n, n);
@@ -340,15 +361,27 @@ RankineSolver::MatrixXc RankineSolver::hull_integral(const Parity& p, const Matr
   return t;
 }
 
+std::array<RankineSolver::MatrixXc, 4> RankineSolver::hull_fields(const Parity& p, const MatrixXc& sigma) const {
+  if (compressed_) {
+    using influence::Quantity;
+    constexpr std::array<Quantity, 4> which{Quantity::potential, Quantity::velocity_x, Quantity::velocity_y,
+                                            Quantity::velocity_z};
+    auto f = compressed_->hull_products(p.index, which, sigma);
+    return {std::move(f[0]), std::move(f[1]), std::move(f[2]), std::move(f[3])};
+  }
+  return {p.hull_k0.cast<Complex>() * sigma, p.hull_k1[0].cast<Complex>() * sigma, p.hull_k1[1].cast<Complex>() * sigma,
+          p.hull_k1[2].cast<Complex>() * sigma};
+}
+
 RankineSolver::MatrixXc RankineSolver::force(const Parity& p, const MatrixXc& sigma, double omega) const {
   const Complex i_omega(0.0, omega);
-  const MatrixXc phi = p.hull_k0.cast<Complex>() * sigma;
+  const std::array<MatrixXc, 4> field = hull_fields(p, sigma);
+  const MatrixXc& phi = field[0];
   if (force_form_ == ForceForm::tuck)
     return hull_integral(p, phi, i_omega * normals_.cast<Complex>() - m_.cast<Complex>());
   MatrixXc pressure = i_omega * phi;  // i omega phi + W . grad phi (over -rho)
   for (std::size_t a = 0; a < 3; ++a)
-    pressure += w_.col(static_cast<Eigen::Index>(a)).cast<Complex>().asDiagonal() *
-                (p.hull_k1[a].cast<Complex>() * sigma);
+    pressure += w_.col(static_cast<Eigen::Index>(a)).cast<Complex>().asDiagonal() * field[a + 1];
   return hull_integral(p, pressure, normals_.cast<Complex>());
 }
 
@@ -369,24 +402,38 @@ Eigen::VectorXd RankineSolver::surface_damping(double omega) const {
 }
 
 RankineSolver::MatrixXc RankineSolver::sources(const Parity& p, double omega, const Eigen::VectorXd& nu,
-                                               const MatrixXc& wave_rhs, PhaseTimings& timings) const {
+                                               const MatrixXc& wave_rhs, PhaseTimings& timings,
+                                               LinearSolveReport& report) const {
   const auto nb = static_cast<Eigen::Index>(n_hull_);
+  const auto n = static_cast<Eigen::Index>(n_hull_ + n_fs_);
   const Complex i_omega(0.0, omega);
-  auto t0 = Clock::now();
-  MatrixXc a = system(p, SurfaceCondition::linearized, omega, nu);
-  MatrixXc b = MatrixXc::Zero(a.rows(), 3 + wave_rhs.cols());
+  MatrixXc b = MatrixXc::Zero(n, 3 + wave_rhs.cols());
   for (Eigen::Index c = 0; c < 3; ++c) {
     const auto j = p.modes[static_cast<std::size_t>(c)];
     b.col(c).head(nb) = i_omega * normals_.col(j).cast<Complex>() + m_.col(j).cast<Complex>();
   }
   b.rightCols(wave_rhs.cols()) = wave_rhs;
+  return solve_system(p, SurfaceCondition::linearized, omega, nu, b, timings, report);
+}
+
+RankineSolver::MatrixXc RankineSolver::solve_system(const Parity& p, SurfaceCondition condition, double omega,
+                                                    const Eigen::VectorXd& nu, const MatrixXc& rhs,
+                                                    PhaseTimings& timings, LinearSolveReport& report) const {
+  auto t0 = Clock::now();
+  if (compressed_) {
+    const auto coefficient = surface_coefficients(condition, omega, nu);
+    timings.assembly += seconds_since(t0);
+    return solve_compressed(p, coefficient, rhs, timings, report);
+  }
+  MatrixXc a = system(p, condition, omega, nu);
   timings.assembly += seconds_since(t0);
   t0 = Clock::now();
   const DenseLu<Complex> lu(std::move(a));
   timings.factorization += seconds_since(t0);
   t0 = Clock::now();
-  MatrixXc sigma = lu.solve(b);
+  MatrixXc sigma = lu.solve(rhs);
   timings.solves += seconds_since(t0);
+  report = {};
   return sigma;
 }
 
@@ -442,10 +489,11 @@ FieldSamples RankineSolver::field_at(double omega, std::span<const Vec3> points,
   const auto nw = static_cast<Eigen::Index>(waves.size());
   FieldSamples out{MatrixXc::Zero(np, 6 + nw), {MatrixXc::Zero(np, 6 + nw), MatrixXc::Zero(np, 6 + nw), MatrixXc::Zero(np, 6 + nw)}};
   PhaseTimings unused;
+  LinearSolveReport unused_report;
   const std::array<influence::YReflection, 2> reflections{influence::YReflection::even, influence::YReflection::odd};
   for (std::size_t q = 0; q < 2; ++q) {
     const Parity& p = parity_[q];
-    const MatrixXc sigma = sources(p, omega, nu, forcing[q], unused);
+    const MatrixXc sigma = sources(p, omega, nu, forcing[q], unused, unused_report);
     influence::AssemblyOptions options;
     options.images.y = reflections[q];
     const auto hb = influence::assemble_influence_blocks(points, hull_mesh_, options);
@@ -509,7 +557,7 @@ FrequencyResult RankineSolver::solve(double omega, std::span<const IncidentWave>
 
   for (std::size_t q = 0; q < 2; ++q) {
     const Parity& p = parity_[q];
-    const MatrixXc sigma = sources(p, omega, nu, forcing[q], out.timings);
+    const MatrixXc sigma = sources(p, omega, nu, forcing[q], out.timings, out.linear_solves[q]);
     const auto t0 = Clock::now();
     const MatrixXc t = force(p, sigma, omega);  // 3 x (3 + nw)
     for (Eigen::Index r = 0; r < 3; ++r) {
@@ -523,14 +571,26 @@ FrequencyResult RankineSolver::solve(double omega, std::span<const IncidentWave>
     }
     if (with_elevation) {
       // eta = -(i omega phi + u phi_x + v phi_y) / g at the centroids (the first n_fs surface points).
-      MatrixXc eta = i_omega * (p.fs_k0.topRows(nf).cast<Complex>() * sigma);
+      std::array<MatrixXc, 3> field;  // phi, phi_x, phi_y at the free-surface points
+      if (compressed_) {
+        using influence::Quantity;
+        std::vector<Quantity> which{Quantity::potential, Quantity::velocity_x};
+        if (lateral_flow_) which.push_back(Quantity::velocity_y);
+        auto f = compressed_->surface_products(p.index, which, sigma);
+        for (std::size_t k = 0; k < f.size(); ++k) field[k] = f[k].topRows(nf);
+      } else {
+        field[0] = p.fs_k0.topRows(nf).cast<Complex>() * sigma;
+        field[1] = p.fs_k1x.topRows(nf).cast<Complex>() * sigma;
+        if (lateral_flow_) field[2] = p.fs_k1y.topRows(nf).cast<Complex>() * sigma;
+      }
+      MatrixXc eta = i_omega * field[0];
       Eigen::VectorXd u(nf), v(nf);
       for (Eigen::Index r = 0; r < nf; ++r) {
         u(r) = flow_.surface[static_cast<std::size_t>(r)].u;
         v(r) = flow_.surface[static_cast<std::size_t>(r)].v;
       }
-      eta += u.cast<Complex>().asDiagonal() * (p.fs_k1x.topRows(nf).cast<Complex>() * sigma);
-      if (lateral_flow_) eta += v.cast<Complex>().asDiagonal() * (p.fs_k1y.topRows(nf).cast<Complex>() * sigma);
+      eta += u.cast<Complex>().asDiagonal() * field[1];
+      if (lateral_flow_) eta += v.cast<Complex>().asDiagonal() * field[2];
       eta *= -1.0 / env_.g;
       Elevations& e = *out.elevation;
       for (Eigen::Index c = 0; c < 3; ++c) {
@@ -578,25 +638,25 @@ results::RadiationCoefficients RankineSolver::limit(SurfaceCondition condition) 
   const auto nf = static_cast<Eigen::Index>(n_fs_);
   results::RadiationCoefficients out;
   for (const Parity& p : parity_) {
-    const DenseLu<Complex> lu(system(p, condition, 0.0));
     MatrixXc rhs = MatrixXc::Zero(nb + nf, 6);
     for (Eigen::Index c = 0; c < 3; ++c) {
       const auto j = p.modes[static_cast<std::size_t>(c)];
       rhs.col(c).head(nb) = normals_.col(j).cast<Complex>();
       rhs.col(3 + c).head(nb) = m_.col(j).cast<Complex>();
     }
-    const MatrixXc s = lu.solve(rhs);
-    const MatrixXc s_n = s.leftCols(3);
-    const MatrixXc s_m = s.rightCols(3);
+    PhaseTimings unused;
+    LinearSolveReport report;
+    const MatrixXc s = solve_system(p, condition, 0.0, {}, rhs, unused, report);
+    const std::array<MatrixXc, 4> field = hull_fields(p, s);  // phi, grad phi of s_n (0..2) and s_m (3..5)
     const MatrixXc n = normals_.cast<Complex>();
-    const MatrixXc phi_n = p.hull_k0.cast<Complex>() * s_n;
-    const MatrixXc phi_m = p.hull_k0.cast<Complex>() * s_m;
+    const MatrixXc phi_n = field[0].leftCols(3);
+    const MatrixXc phi_m = field[0].rightCols(3);
     const MatrixXc a = -hull_integral(p, phi_n, n);
     MatrixXc b;
     if (force_form_ == ForceForm::pressure) {
       MatrixXc f = phi_m;
       for (std::size_t c = 0; c < 3; ++c)
-        f += w_.col(static_cast<Eigen::Index>(c)).cast<Complex>().asDiagonal() * (p.hull_k1[c].cast<Complex>() * s_n);
+        f += w_.col(static_cast<Eigen::Index>(c)).cast<Complex>().asDiagonal() * field[c + 1].leftCols(3);
       b = -hull_integral(p, f, n);
     } else {
       b = hull_integral(p, phi_n, m_.cast<Complex>()) - hull_integral(p, phi_m, n);

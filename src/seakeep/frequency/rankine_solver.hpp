@@ -42,6 +42,7 @@
 #include <array>
 #include <complex>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -89,6 +90,36 @@ struct RadiationCondition {
   /// damped less (docs/theory/zero-speed.md). At zero speed the ring wave carries all the
   /// damping: no cap.
   double wavelength_cap = 4.0;
+};
+
+/// How the solver solves its linear systems (docs/theory/fast-solvers.md).
+enum class LinearSolverKind {
+  /// dense_lu up to LinearSolverOptions::automatic_limit unknowns, compressed above.
+  automatic,
+  /// Dense influence blocks and one LAPACK LU per parity and frequency: O(N^2) memory, O(N^3) time.
+  dense_lu,
+  /// Hierarchical matrices (ACA, hmatrix/hmatrix.hpp) applied matrix-free and GMRES with a
+  /// block-Jacobi preconditioner (linalg/): about O(N log N) memory and time per iteration.
+  compressed,
+};
+
+struct LinearSolverOptions {
+  LinearSolverKind kind = LinearSolverKind::automatic;
+  std::size_t automatic_limit = 6000;  ///< unknowns above which `automatic` compresses
+  double compression_tolerance = 1e-6; ///< relative ACA error of each far-field block
+  double eta = 2.0;                    ///< admissibility min(diam) <= eta dist
+  std::size_t leaf_size = 64;          ///< panels (points) per cluster-tree leaf
+  double gmres_tolerance = 1e-8;       ///< relative residual of each right-hand side
+  int gmres_restart = 80;
+  int gmres_max_iterations = 600;
+  std::size_t preconditioner_block = 256;  ///< unknowns per block-Jacobi block (a cluster of panels)
+};
+
+/// One parity's linear solve at one frequency.
+struct LinearSolveReport {
+  int iterations = 0;            ///< GMRES iterations, the most over the right-hand sides (0: dense LU)
+  double residual = 0.0;         ///< largest relative residual (0: dense LU, exact to round-off)
+  double preconditioner_seconds = 0.0;
 };
 
 /// The longest generated wavelength the beach is sized for at encounter frequency omega
@@ -190,7 +221,10 @@ struct FrequencyResult {
   std::vector<results::Vector6c> froude_krylov;  ///< the incident-wave part of X
   std::optional<Elevations> elevation;       ///< when asked for
   PhaseTimings timings;
+  std::array<LinearSolveReport, 2> linear_solves{};  ///< y-even, y-odd parity
 };
+
+class CompressedInfluence;
 
 class RankineSolver {
  public:
@@ -205,13 +239,15 @@ class RankineSolver {
   RankineSolver(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid, BaseFlowSamples flow,
                 Environment environment = {}, Vec3 reference_point = Vec3::Zero(),
                 ForceForm force_form = ForceForm::pressure, RadiationCondition radiation_condition = {},
-                HullCollocation hull_collocation = HullCollocation::centroid);
+                HullCollocation hull_collocation = HullCollocation::centroid,
+                LinearSolverOptions linear_solver = {});
 
   /// The Neumann-Kelvin solver at speed U [m/s] >= 0.
   RankineSolver(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid, double speed,
                 Environment environment = {}, Vec3 reference_point = Vec3::Zero(),
                 ForceForm force_form = ForceForm::pressure, RadiationCondition radiation_condition = {},
-                HullCollocation hull_collocation = HullCollocation::centroid);
+                HullCollocation hull_collocation = HullCollocation::centroid,
+                LinearSolverOptions linear_solver = {});
 
   /// Radiation and diffraction at encounter frequency omega [rad/s], one LU per parity.
   /// Each wave must have this encounter frequency: |omega0 - U k0 cos beta| = omega within 1e-9.
@@ -254,11 +290,20 @@ class RankineSolver {
   [[nodiscard]] const RadiationCondition& radiation_condition() const { return radiation_condition_; }
   /// Wall-clock seconds spent building the influence blocks (constructor).
   [[nodiscard]] double build_seconds() const { return build_seconds_; }
+  /// The linear solver in use: dense_lu or compressed (automatic resolved by size).
+  [[nodiscard]] LinearSolverKind linear_solver() const {
+    return compressed_ ? LinearSolverKind::compressed : LinearSolverKind::dense_lu;
+  }
+  /// Memory of the stored influence blocks [bytes], dense or compressed.
+  [[nodiscard]] std::size_t influence_bytes() const;
+  /// The compressed blocks (nullptr on the dense path).
+  [[nodiscard]] const CompressedInfluence* compressed_influence() const { return compressed_.get(); }
 
  private:
   using Complex = std::complex<double>;
   using MatrixXc = Eigen::MatrixXcd;
   struct Parity {
+    int index = 0;              // 0 y-even, 1 y-odd
     std::array<int, 3> modes;   // 0-based modes solved with these images
     double sign = 1.0;          // +1 y-even, -1 y-odd
     Eigen::MatrixXd hull_kn;    // n_hull x N: rows of the body condition
@@ -269,9 +314,21 @@ class RankineSolver {
     Eigen::MatrixXd fs_k0, fs_k1x, fs_k1y, fs_k1z, fs_k2xx, fs_k2xy, fs_k2yy;
   };
   void build(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid, const Vec3& reference_point);
-  // nu: the beach damping of each free-surface row (empty: none).
+  void build_compressed(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid, bool gradient);
+  // The coefficients of the blocks [K1z, K0, K1x, K1y, K2xx, K2xy, K2yy] in each free-surface
+  // row (nf x 7); nu: the beach damping of each row (empty: none).
+  [[nodiscard]] Eigen::Matrix<Complex, Eigen::Dynamic, 7> surface_coefficients(SurfaceCondition condition, double omega,
+                                                                              const Eigen::VectorXd& nu) const;
   [[nodiscard]] MatrixXc system(const Parity& p, SurfaceCondition condition, double omega,
                                 const Eigen::VectorXd& nu = {}) const;
+  // Solves the parity's system for the columns of rhs: dense LU or compressed GMRES.
+  [[nodiscard]] MatrixXc solve_system(const Parity& p, SurfaceCondition condition, double omega,
+                                      const Eigen::VectorXd& nu, const MatrixXc& rhs, PhaseTimings& timings,
+                                      LinearSolveReport& report) const;
+  [[nodiscard]] MatrixXc solve_compressed(const Parity& p, const Eigen::Matrix<Complex, Eigen::Dynamic, 7>& coefficient,
+                                          const MatrixXc& rhs, PhaseTimings& timings, LinearSolveReport& report) const;
+  // phi and the fluid-side grad phi (x, y, z) on the hull rows for the columns of sigma.
+  [[nodiscard]] std::array<MatrixXc, 4> hull_fields(const Parity& p, const MatrixXc& sigma) const;
   [[nodiscard]] MatrixXc hull_integral(const Parity& p, const MatrixXc& f, const MatrixXc& w) const;
   // The parity's part of the diffraction forcing of each wave (-d phi0/dn on the hull, -L[phi0]
   // on z = 0), per parity; checks that every wave meets the ship at omega.
@@ -282,7 +339,7 @@ class RankineSolver {
   // The source strengths of the parity: columns 0..2 its radiation modes, 3.. the parity's part
   // of each wave (RHS of the incident fields as solve() builds them); timings added to t.
   [[nodiscard]] MatrixXc sources(const Parity& p, double omega, const Eigen::VectorXd& nu, const MatrixXc& wave_rhs,
-                                 PhaseTimings& t) const;
+                                 PhaseTimings& t, LinearSolveReport& report) const;
   // rho int (i omega phi + W . grad phi) n_k dS (or Tuck's form) for the parity's modes, per column of sigma.
   [[nodiscard]] MatrixXc force(const Parity& p, const MatrixXc& sigma, double omega) const;
 
@@ -305,6 +362,16 @@ class RankineSolver {
   std::array<Parity, 2> parity_;
   mesh::PanelMesh hull_mesh_, surface_mesh_;  // the source panels, for field_at
   double build_seconds_ = 0.0;
+  LinearSolverOptions linear_options_;
+  std::shared_ptr<const CompressedInfluence> compressed_;  // set on the compressed path
+  // The block-Jacobi groups of unknowns, and per group the raw entries of its diagonal block:
+  // for each component of compressed_ the rows of the group's unknowns (hull rows first).
+  struct PreconditionerGroup {
+    std::vector<Eigen::Index> unknowns;
+    Eigen::Index n_hull = 0;                     // how many of them are hull panels
+    std::vector<Eigen::MatrixXd> hull, surface;  // per component: n_hull x |G|, (|G| - n_hull) x |G|
+  };
+  std::vector<PreconditionerGroup> groups_;
 };
 
 /// Radiation at the encounter frequencies of `grid` and the exciting forces of all its waves:

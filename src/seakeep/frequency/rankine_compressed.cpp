@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: The seakeep authors
+
+/// @file
+/// The compressed path of RankineSolver (LinearSolverKind::compressed): the influence blocks as
+/// hierarchical matrices, the system applied matrix-free as the same linear combination of
+/// blocks as RankineSolver::system() builds densely, and GMRES preconditioned by the exact
+/// diagonal blocks of clusters of panels (block Jacobi). docs/theory/fast-solvers.md.
+
+#include "seakeep/core/error.hpp"
+#include "seakeep/frequency/compressed_influence.hpp"
+#include "seakeep/frequency/rankine_solver.hpp"
+#include "seakeep/hmatrix/cluster_tree.hpp"
+#include "seakeep/influence/influence_blocks.hpp"
+#include "seakeep/linalg/gmres.hpp"
+#include "seakeep/linalg/preconditioners.hpp"
+
+#include <chrono>
+#include <sstream>
+
+namespace seakeep::frequency {
+
+namespace {
+
+using Complex = std::complex<double>;
+using Clock = std::chrono::steady_clock;
+using Eigen::Index;
+using influence::Quantity;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// The free-surface blocks in the column order of surface_coefficients().
+constexpr std::array<Quantity, 7> surface_blocks{Quantity::velocity_z, Quantity::potential,   Quantity::velocity_x,
+                                                 Quantity::velocity_y, Quantity::gradient_xx, Quantity::gradient_xy,
+                                                 Quantity::gradient_yy};
+
+}  // namespace
+
+std::size_t RankineSolver::influence_bytes() const {
+  if (compressed_) return compressed_->bytes();
+  std::size_t doubles = 0;
+  for (const Parity& p : parity_) {
+    doubles += static_cast<std::size_t>(p.hull_kn.size() + p.hull_k0.size());
+    for (const auto& m : p.hull_k1) doubles += static_cast<std::size_t>(m.size());
+    for (const auto* m : {&p.fs_k0, &p.fs_k1x, &p.fs_k1y, &p.fs_k1z, &p.fs_k2xx, &p.fs_k2xy, &p.fs_k2yy})
+      doubles += static_cast<std::size_t>(m->size());
+  }
+  return 8 * doubles;
+}
+
+void RankineSolver::build_compressed(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid,
+                                     bool gradient) {
+  const LinearSolverOptions& o = linear_options_;
+  SEAKEEP_REQUIRE(o.compression_tolerance > 0.0 && o.compression_tolerance < 1e-2 && o.eta > 0.0 && o.leaf_size >= 4 &&
+                      o.gmres_tolerance > 0.0 && o.gmres_tolerance < 1.0 && o.gmres_restart > 0 &&
+                      o.gmres_max_iterations > 0 && o.preconditioner_block >= 1,
+                  "compressed solver options out of range: tolerance " << o.compression_tolerance << " (0..1e-2), eta "
+                      << o.eta << ", leaf size " << o.leaf_size << " (>= 4), GMRES tolerance " << o.gmres_tolerance
+                      << ", restart " << o.gmres_restart << ", iterations " << o.gmres_max_iterations);
+  influence::TargetSet hull_targets = hull_collocation_ == HullCollocation::panel_average
+                                          ? influence::panel_average_targets(hull)
+                                          : influence::point_targets(hull_points_, hull_normal_vectors_);
+  compressed_ = std::make_shared<const CompressedInfluence>(
+      hull, grid.mesh(), std::move(hull_targets), surface_points_, gradient, lateral_flow_,
+      hmatrix::HMatrixOptions{.tolerance = o.compression_tolerance, .eta = o.eta, .min_low_rank_size = 16}, o.leaf_size);
+
+  // Block-Jacobi groups: the leaves of a cluster tree of the unknowns' panels, with the exact
+  // entries of their diagonal blocks kept for every frequency (only the coefficients change).
+  const hmatrix::ClusterTree tree(compressed_->column_boxes(), o.preconditioner_block);
+  for (const auto& node : tree.nodes()) {
+    if (!node.is_leaf()) continue;
+    // Hull unknowns first, so the group's rows split into hull and free-surface rows.
+    PreconditionerGroup g;
+    for (std::size_t k = node.begin; k < node.end; ++k)
+      if (tree.order()[k] < static_cast<Index>(n_hull_)) g.unknowns.push_back(tree.order()[k]);
+    g.n_hull = static_cast<Index>(g.unknowns.size());
+    for (std::size_t k = node.begin; k < node.end; ++k)
+      if (tree.order()[k] >= static_cast<Index>(n_hull_)) g.unknowns.push_back(tree.order()[k]);
+    groups_.push_back(std::move(g));
+  }
+  const auto n_groups = static_cast<std::ptrdiff_t>(groups_.size());
+#ifdef SEAKEEP_WITH_OPENMP
+#pragma omp parallel for schedule(dynamic, 1)
+#endif
+  for (std::ptrdiff_t k = 0; k < n_groups; ++k) {
+    PreconditionerGroup& g = groups_[static_cast<std::size_t>(k)];
+    const std::span<const Index> cols(g.unknowns);
+    const std::span<const Index> hull_rows(g.unknowns.data(), static_cast<std::size_t>(g.n_hull));
+    std::vector<Index> points;
+    for (std::size_t i = static_cast<std::size_t>(g.n_hull); i < g.unknowns.size(); ++i)
+      points.push_back(static_cast<Index>(row_point_[static_cast<std::size_t>(g.unknowns[i]) - n_hull_]));
+    if (!hull_rows.empty()) compressed_->hull_entries(hull_rows, cols, g.hull);
+    if (!points.empty()) compressed_->surface_entries(points, cols, g.surface);
+  }
+}
+
+RankineSolver::MatrixXc RankineSolver::solve_compressed(const Parity& p,
+                                                        const Eigen::Matrix<Complex, Eigen::Dynamic, 7>& coefficient,
+                                                        const MatrixXc& rhs, PhaseTimings& timings,
+                                                        LinearSolveReport& report) const {
+  const auto nb = static_cast<Index>(n_hull_);
+  const auto nf = static_cast<Index>(n_fs_);
+  const Index n = nb + nf;
+  // The blocks this surface condition uses (K2 only at speed, the y blocks only with lateral flow).
+  std::vector<int> used;
+  std::vector<Quantity> which;
+  for (int b = 0; b < 7; ++b)
+    if (compressed_->has(surface_blocks[static_cast<std::size_t>(b)]) && !coefficient.col(b).isZero(0.0)) {
+      used.push_back(b);
+      which.push_back(surface_blocks[static_cast<std::size_t>(b)]);
+    }
+  constexpr std::array<Quantity, 1> normal{Quantity::normal_velocity};
+  const linalg::LinearOperator a = [&](const MatrixXc& x, MatrixXc& y) {
+    y.resize(n, x.cols());
+    y.topRows(nb) = compressed_->hull_products(p.index, normal, x)[0];
+    const std::vector<MatrixXc> k = compressed_->surface_products(p.index, which, x);
+    y.bottomRows(nf).setZero();
+    for (std::size_t u = 0; u < used.size(); ++u)
+      for (Index r = 0; r < nf; ++r)
+        y.row(nb + r) += coefficient(r, used[u]) * k[u].row(static_cast<Index>(row_point_[static_cast<std::size_t>(r)]));
+  };
+
+  // The diagonal blocks at this frequency from the stored entries.
+  auto t0 = Clock::now();
+  std::vector<std::vector<Index>> sets;
+  std::vector<MatrixXc> blocks(groups_.size());
+  for (const auto& g : groups_) sets.push_back(g.unknowns);
+  const auto n_groups = static_cast<std::ptrdiff_t>(groups_.size());
+#ifdef SEAKEEP_WITH_OPENMP
+#pragma omp parallel for schedule(dynamic, 1)
+#endif
+  for (std::ptrdiff_t k = 0; k < n_groups; ++k) {
+    const PreconditionerGroup& g = groups_[static_cast<std::size_t>(k)];
+    const auto size = static_cast<Index>(g.unknowns.size());
+    MatrixXc& block = blocks[static_cast<std::size_t>(k)];
+    block.setZero(size, size);
+    if (g.n_hull > 0)
+      block.topRows(g.n_hull) = g.hull[static_cast<std::size_t>(compressed_->hull_component(p.index, Quantity::normal_velocity))].cast<Complex>();
+    for (std::size_t u = 0; u < used.size(); ++u) {
+      const Eigen::MatrixXd& kb = g.surface[static_cast<std::size_t>(compressed_->surface_component(p.index, which[u]))];
+      for (Index i = g.n_hull; i < size; ++i) {
+        const Index r = g.unknowns[static_cast<std::size_t>(i)] - nb;
+        block.row(i) += coefficient(r, used[u]) * kb.row(i - g.n_hull).cast<Complex>();
+      }
+    }
+  }
+  const linalg::BlockJacobi jacobi(n, std::move(sets), std::move(blocks));
+  report.preconditioner_seconds = seconds_since(t0);
+  timings.factorization += report.preconditioner_seconds;
+
+  t0 = Clock::now();
+  MatrixXc x;
+  const linalg::GmresReport g = linalg::gmres(a, jacobi.linear_operator(), rhs, x,
+                                              {.tolerance = linear_options_.gmres_tolerance,
+                                               .restart = linear_options_.gmres_restart,
+                                               .max_iterations = linear_options_.gmres_max_iterations});
+  timings.solves += seconds_since(t0);
+  report.iterations = g.max_iterations();
+  report.residual = g.max_residual();
+  if (!g.converged()) {
+    std::ostringstream m;
+    m << "GMRES did not converge (" << (p.index == 0 ? "y-even" : "y-odd") << " parity, " << n
+      << " unknowns): relative residual " << g.max_residual() << " after " << g.max_iterations()
+      << " iterations, asked " << linear_options_.gmres_tolerance
+      << " (raise gmres_max_iterations, or use the dense solver)";
+    throw ConvergenceError(m.str(), g.max_iterations(), g.max_residual());
+  }
+  return x;
+}
+
+}  // namespace seakeep::frequency

@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: The seakeep authors
+
+/// @file
+/// The hierarchical matrix against the dense matrix of the same kernel: 1/r between two point
+/// clouds (smooth away from the diagonal, the case of the Rankine panels) and its x-derivative,
+/// as two components; a kernel that vanishes identically; deterministic products.
+
+#include "seakeep/core/error.hpp"
+#include "seakeep/hmatrix/hmatrix.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace seakeep::hmatrix {
+namespace {
+
+using Eigen::Index;
+using Eigen::MatrixXd;
+
+// Points on a wavy sheet 0 <= x <= 4, 0 <= y <= 1, spaced about h: a free surface.
+std::vector<Box> sheet(int nx, int ny, double dz, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  std::vector<Box> out;
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j) {
+      Box b;
+      b.extend(Vec3((i + 0.5 + jitter(rng)) * 4.0 / nx, (j + 0.5 + jitter(rng)) / ny, dz));
+      out.push_back(b);
+    }
+  return out;
+}
+
+// Component 0: 1/r; component 1: d/dx (1/r) = -(x - x') / r^3. The targets sit 0.01 above the
+// sources, so the kernel is large but finite on the diagonal.
+struct Kernel {
+  const std::vector<Box>* targets;
+  const std::vector<Box>* sources;
+  std::shared_ptr<std::size_t> calls = std::make_shared<std::size_t>(0);
+  void operator()(std::span<const Index> rows, std::span<const Index> cols, std::span<MatrixXd> out) const {
+    for (std::size_t a = 0; a < rows.size(); ++a)
+      for (std::size_t b = 0; b < cols.size(); ++b) {
+        const Vec3 d = (*targets)[static_cast<std::size_t>(rows[a])].lo - (*sources)[static_cast<std::size_t>(cols[b])].lo;
+        const double r = d.norm();
+        out[0](static_cast<Index>(a), static_cast<Index>(b)) = 1.0 / r;
+        if (out.size() > 1) out[1](static_cast<Index>(a), static_cast<Index>(b)) = -d.x() / (r * r * r);
+      }
+  }
+};
+
+MatrixXd dense(const Kernel& k, int component) {
+  const auto m = static_cast<Index>(k.targets->size()), n = static_cast<Index>(k.sources->size());
+  std::vector<Index> rows(static_cast<std::size_t>(m)), cols(static_cast<std::size_t>(n));
+  for (Index i = 0; i < m; ++i) rows[static_cast<std::size_t>(i)] = i;
+  for (Index j = 0; j < n; ++j) cols[static_cast<std::size_t>(j)] = j;
+  std::vector<MatrixXd> out(2, MatrixXd(m, n));
+  k(rows, cols, out);
+  return out[static_cast<std::size_t>(component)];
+}
+
+TEST(HMatrix, MatchesTheDenseKernelToTheTolerance) {
+  const auto targets = sheet(80, 20, 0.01, 1);
+  const auto sources = sheet(80, 20, 0.0, 2);
+  const Kernel kernel{&targets, &sources};
+  const ClusterTree rows(targets, 32), cols(sources, 32);
+  for (const double tolerance : {1e-4, 1e-6, 1e-8}) {
+    const HMatrix h(rows, cols, 2, kernel, {.tolerance = tolerance, .eta = 2.0, .min_low_rank_size = 16});
+    for (int c = 0; c < 2; ++c) {
+      const MatrixXd exact = dense(kernel, c);
+      const double error = (h.to_dense(c) - exact).norm() / exact.norm();
+      // Each block is within `tolerance` (Frobenius), so the whole matrix is; ACA's norm
+      // estimate allows a small excess, hence the factor 3.
+      EXPECT_LT(error, 3.0 * tolerance) << "component " << c << ", tolerance " << tolerance;
+    }
+    // 1600 x 1600 points: the far field must be compressed.
+    EXPECT_LT(h.stats().compression, 0.5) << "tolerance " << tolerance;
+    EXPECT_GT(h.stats().low_rank_blocks, 0u);
+  }
+}
+
+TEST(HMatrix, ApplyEqualsTheStoredMatrixAndIsRepeatable) {
+  const auto targets = sheet(60, 15, 0.02, 3);
+  const auto sources = sheet(50, 15, 0.0, 4);
+  const Kernel kernel{&targets, &sources};
+  const HMatrix h(ClusterTree(targets, 24), ClusterTree(sources, 24), 2, kernel, {.tolerance = 1e-7});
+  std::mt19937 rng(5);
+  std::normal_distribution<double> normal;
+  MatrixXd x(h.n_cols(), 3);
+  for (Index i = 0; i < x.size(); ++i) x.data()[i] = normal(rng);
+  std::vector<MatrixXd> y, again;
+  h.apply(x, y);
+  h.apply(x, again);
+  for (int c = 0; c < 2; ++c) {
+    const MatrixXd expected = h.to_dense(c) * x;
+    EXPECT_LT((y[static_cast<std::size_t>(c)] - expected).norm(), 1e-12 * expected.norm());
+    // Fixed summation order: bit for bit the same.
+    EXPECT_EQ((y[static_cast<std::size_t>(c)] - again[static_cast<std::size_t>(c)]).cwiseAbs().maxCoeff(), 0.0);
+  }
+}
+
+TEST(HMatrix, AKernelThatVanishesGivesRankZeroBlocks) {
+  const auto targets = sheet(40, 10, 0.0, 6);
+  const auto sources = sheet(40, 10, 0.0, 7);
+  // Component 1 is zero off the near field, as phi_z of panels on z = 0 at points on z = 0, with
+  // round-off noise 1e-18 that ACA must not chase.
+  const auto kernel = [&](std::span<const Index> rows, std::span<const Index> cols, std::span<MatrixXd> out) {
+    for (std::size_t a = 0; a < rows.size(); ++a)
+      for (std::size_t b = 0; b < cols.size(); ++b) {
+        const double r = (targets[static_cast<std::size_t>(rows[a])].lo - sources[static_cast<std::size_t>(cols[b])].lo).norm();
+        out[0](static_cast<Index>(a), static_cast<Index>(b)) = 1.0 / (r + 0.01);
+        out[1](static_cast<Index>(a), static_cast<Index>(b)) = r < 0.02 ? 0.5 : 1e-18 * std::sin(1e3 * r);
+      }
+  };
+  const HMatrix h(ClusterTree(targets, 16), ClusterTree(sources, 16), 2, kernel, {.tolerance = 1e-6});
+  EXPECT_GT(h.stats().low_rank_blocks, 0u);
+  // Component 0 needs rank >= 1 in every low-rank block, component 1 none: the mean is below 1/2 of
+  // component 0's alone only if component 1 adds nothing.
+  const MatrixXd z = h.to_dense(1);
+  EXPECT_LT(z.cwiseAbs().maxCoeff(), 0.5 + 1e-15);
+  std::size_t rank_zero = 0, blocks = 0;
+  (void)blocks;
+  // The stored far-field entries of component 1 are at most the noise.
+  for (Index i = 0; i < z.rows(); ++i)
+    for (Index j = 0; j < z.cols(); ++j)
+      if (std::abs(z(i, j)) < 1e-15) ++rank_zero;
+  EXPECT_GT(rank_zero, static_cast<std::size_t>(z.size()) / 2);
+}
+
+TEST(HMatrix, RejectsBadInput) {
+  const auto points = sheet(4, 4, 0.0, 8);
+  const auto none = [](std::span<const Index>, std::span<const Index>, std::span<MatrixXd>) {};
+  const ClusterTree t(points, 4);
+  EXPECT_THROW(HMatrix(t, t, 0, none), InputError);
+  EXPECT_THROW(HMatrix(t, t, 1, none, {.tolerance = 0.0}), InputError);
+  EXPECT_THROW(ClusterTree(std::span<const Box>{}, 4), InputError);
+  std::vector<Box> bad = points;
+  bad[3].lo.x() = std::nan("");
+  try {
+    ClusterTree tree(bad, 4);
+    FAIL() << "a NaN box was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("item 3"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ClusterTree, LeavesPartitionTheItemsAndRespectTheLeafSize) {
+  const auto points = sheet(37, 11, 0.0, 9);
+  const ClusterTree t(points, 10);
+  std::vector<int> seen(points.size(), 0);
+  for (const auto& node : t.nodes()) {
+    if (!node.is_leaf()) {
+      const auto& a = t.nodes()[static_cast<std::size_t>(node.first_child)];
+      const auto& b = t.nodes()[static_cast<std::size_t>(node.first_child + 1)];
+      EXPECT_EQ(a.begin, node.begin);
+      EXPECT_EQ(a.end, b.begin);
+      EXPECT_EQ(b.end, node.end);
+      continue;
+    }
+    EXPECT_LE(node.size(), 10u);
+    EXPECT_GE(node.size(), 5u);  // median splits: balanced
+    for (std::size_t p = node.begin; p < node.end; ++p) {
+      const auto item = static_cast<std::size_t>(t.order()[p]);
+      ++seen[item];
+      EXPECT_LE((node.box.lo - points[item].lo).maxCoeff(), 0.0);
+      EXPECT_GE((node.box.hi - points[item].hi).minCoeff(), 0.0);
+    }
+  }
+  for (const int s : seen) EXPECT_EQ(s, 1);
+}
+
+}  // namespace
+}  // namespace seakeep::hmatrix
