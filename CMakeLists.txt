@@ -25,8 +25,10 @@ include(deps/cli11)
 include(deps/openmp)
 include(deps/lapack)
 include(deps/netcdf)
+include(deps/mpi)
 
 add_subdirectory(src/seakeep)
+seakeep_link_mpi()
 add_subdirectory(apps/seakeep)
 
 if(SEAKEEP_BUILD_TESTS)

@@ -13,6 +13,7 @@
 #include "seakeep/io/case_file.hpp"
 #include "seakeep/io/case_schema.hpp"
 #include "seakeep/io/mesh_file.hpp"
+#include "seakeep/io/process_group.hpp"
 #include "seakeep/io/run_case.hpp"
 #include "seakeep/mesh/mesh_quality.hpp"
 
@@ -23,6 +24,7 @@
 #include <omp.h>
 #endif
 
+#include <dlfcn.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -40,6 +42,11 @@ void set_threads(int threads) {
   omp_set_num_threads(threads);
 #endif
   Eigen::setNbThreads(threads);
+  // OpenBLAS (Debian's LAPACK) runs threads of its own, and its LU's last digits depend on how
+  // many: --threads bounds them too, so that a run gives the same bytes on one process or under
+  // mpirun at the same threads per process. Looked up at run time: another LAPACK lacks it.
+  using SetBlasThreads = void (*)(int);
+  if (void* f = dlsym(RTLD_DEFAULT, "openblas_set_num_threads")) reinterpret_cast<SetBlasThreads>(f)(threads);
 }
 
 int check_mesh_file(const std::string& file, double max_non_planarity) {
@@ -128,12 +135,23 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "run a case: mesh, hydrostatics, restoring, and the solver of run.method");
   run->add_option("case", case_file, "case file (TOML)")->required();
   run->add_option("--output,-o", output_dir, "output folder (created if needed)")->capture_default_str();
-  run->add_option("--threads", threads, "number of threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  run->add_option("--threads", threads, "number of threads (default: all cores; 1 per process under mpirun)")
+      ->check(CLI::NonNegativeNumber);
+  bool resume = false;
+  run->add_flag("--resume", resume,
+                "reuse the work units checkpointed in OUTPUT/checkpoint by an earlier run of the same case "
+                "(killed or failed) and compute only the missing ones (run.method = \"rankine\")");
   run->footer("Outputs: hydrostatics.csv, restoring.csv, mesh.vtp, run.json; with frequencies (run.method = \"strip\"\n"
               "or \"rankine\") also radiation.csv, excitation.csv, motions.csv, hydrodynamics.nc, WAMIT files and\n"
               "statistics.csv ([sea_state]); rankine with free_surface.wave_pattern_omega_nd: freesurface_*.vtp,\n"
               "wave_pattern_*.csv, waterline.csv; run.method = \"time-domain\": radiation.csv and forces.csv (with\n"
-              "run.omega or omega_nd) and resistance.csv.\n\nCase file keys (TOML), with defaults:\n" +
+              "run.omega or omega_nd) and resistance.csv.\n\n"
+              "Rankine sweeps: every encounter frequency of every speed (with all headings that share it), radiation\n"
+              "frequency and wave pattern is a work unit, written to OUTPUT/checkpoint/ as it completes; --resume\n"
+              "computes only the units missing there. `mpirun -n K seakeep run ...` shares the units out over K\n"
+              "processes (one thread each unless --threads) and writes the same files as one process. A failed\n"
+              "unit is reported with its reason at the end (log and run.json sweep.failed_units), the others go\n"
+              "on, and the exit status is 1. See docs/running-large-sweeps.md.\n\nCase file keys (TOML), with defaults:\n" +
               seakeep::io::case_keys_help());
 
   std::string mesh_case, mesh_output = "out";
@@ -170,27 +188,41 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
 
+  const seakeep::io::ProcessGroup& group = seakeep::io::ProcessGroup::world();
+  // Under mpirun each process runs on one thread unless --threads says otherwise.
+  if (group.distributed() && threads == 0) threads = 1;
+  // A process of several that fails outside a work unit names its rank and ends them all (the
+  // others would wait for it in the gather of results).
+  const std::string who = group.distributed() ? " (process " + std::to_string(group.rank()) + ")" : std::string();
+  int status = 0;
   try {
     set_threads(threads);
     if (*run) {
       const seakeep::io::Case c = seakeep::io::read_case_file(case_file);
-      seakeep::io::run_case(c, {output_dir, threads}, std::cerr);
+      seakeep::io::run_case(c, {output_dir, threads, resume, &group}, std::cerr);
     } else if (*mesh_cmd) {
-      seakeep::io::write_case_mesh(seakeep::io::read_case_file(mesh_case), mesh_output, std::cerr);
+      if (group.is_root()) seakeep::io::write_case_mesh(seakeep::io::read_case_file(mesh_case), mesh_output, std::cerr);
     } else if (*check) {
-      return check_mesh_file(mesh_file, max_non_planarity);
+      status = check_mesh_file(mesh_file, max_non_planarity);
     } else if (*plot) {
-      return plot_folder(plot_dir, plot_python, plot_script);
+      status = plot_folder(plot_dir, plot_python, plot_script);
     } else if (*compare) {
-      return plot_folder(compare_dirs.front(), plot_python, plot_script,
-                         std::vector<std::string>(compare_dirs.begin() + 1, compare_dirs.end()), compare_output);
+      status = plot_folder(compare_dirs.front(), plot_python, plot_script,
+                           std::vector<std::string>(compare_dirs.begin() + 1, compare_dirs.end()), compare_output);
     }
-    return 0;
-  } catch (const std::exception& e) {
+  } catch (const seakeep::io::IncompleteRunError& e) {
+    // Rank 0 only, after every process has handed in its units: the others have finished.
     std::cerr << "seakeep: error: " << seakeep::describe_nested(e) << "\n";
-    return 1;
+    status = 1;
+  } catch (const std::exception& e) {
+    std::cerr << "seakeep: error" << who << ": " << seakeep::describe_nested(e) << "\n";
+    group.abort(1);
+    status = 1;
   } catch (...) {
-    std::cerr << "seakeep: error: unknown failure\n";
-    return 1;
+    std::cerr << "seakeep: error" << who << ": unknown failure\n";
+    group.abort(1);
+    status = 1;
   }
+  seakeep::io::ProcessGroup::finalize();
+  return status;
 }

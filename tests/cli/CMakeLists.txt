@@ -1,10 +1,11 @@
 # Runs the seakeep executable on every broken input of tests/data/bad (MANIFEST: mesh files, run
 # through check-mesh; CLI_CASES: file, subcommand, expected message) and on the shipped examples.
-add_executable(cli_tests test_cli.cpp)
+add_executable(cli_tests test_cli.cpp test_sweeps.cpp)
 target_link_libraries(cli_tests PRIVATE GTest::gtest GTest::gtest_main seakeep_warnings)
 add_dependencies(cli_tests seakeep)
 target_compile_definitions(cli_tests PRIVATE SEAKEEP_EXE="$<TARGET_FILE:seakeep>"
                            SEAKEEP_TEST_DATA_DIR="${SEAKEEP_TEST_DATA_DIR}" SEAKEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           SEAKEEP_CLI_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+                           SEAKEEP_CLI_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch"
+                           SEAKEEP_MPIEXEC="${SEAKEEP_MPIEXEC}")
 gtest_discover_tests(cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60
                      ENVIRONMENT "ASAN_OPTIONS=exitcode=86:detect_leaks=1;UBSAN_OPTIONS=halt_on_error=1:exitcode=87:print_stacktrace=1")

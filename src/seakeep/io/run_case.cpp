@@ -115,8 +115,15 @@ PreparedHull prepare_hull(const Case& c) {
   return p;
 }
 
-void run_case(const Case& c, const RunOptions& options, std::ostream& log) {
+void run_case(const Case& c, const RunOptions& options, std::ostream& root_log) {
   const auto t_start = Clock::now();
+  const ProcessGroup one;
+  const ProcessGroup& group = options.group != nullptr ? *options.group : one;
+  const bool rankine = c.run.method == "rankine" && has_frequencies(c);
+  // Only the Rankine sweep is shared out; for any other run the other processes have no work.
+  if (!group.is_root() && !rankine) return;
+  std::ostream null_log(nullptr);  // the other processes log their work units only
+  std::ostream& log = group.is_root() ? root_log : null_log;
   ensure_directory(options.output_dir);
   toml::table timings;
 
@@ -140,7 +147,6 @@ void run_case(const Case& c, const RunOptions& options, std::ostream& log) {
   else
     for (const double u : c.run.speed) restoring.push_back({u / sqrt_gl, u, c_hs, hydrostatics::Matrix6::Zero()});
   // A Rankine case the radiation condition cannot treat stops before any heavy work.
-  const bool rankine = c.run.method == "rankine" && has_frequencies(c);
   if (rankine) require_rankine_frequencies(c, restoring, p.reference_length);
   std::optional<UnitSpeedBaseFlow> base;
   double top_speed = 0.0;
@@ -155,6 +161,10 @@ void run_case(const Case& c, const RunOptions& options, std::ostream& log) {
 
   t0 = Clock::now();
   const auto& dir = options.output_dir;
+  if (!group.is_root()) {
+    (void)run_rankine(c, p, restoring, base ? &*base : nullptr, options, log, root_log, timings);
+    return;
+  }
   write_text_file(dir / "hydrostatics.csv", hydrostatics_csv(p.hydrostatics, p.mass, c.environment));
   write_text_file(dir / "restoring.csv", restoring_csv(restoring));
   write_vtp(m, dir / "mesh.vtp");
@@ -166,7 +176,7 @@ void run_case(const Case& c, const RunOptions& options, std::ostream& log) {
   if (base) outputs.push_back("baseflow.vtp");
   std::optional<SolverStage> stage;
   if (c.run.method == "strip") stage = run_strip(c, p, restoring, dir, log, timings);
-  if (rankine) stage = run_rankine(c, p, restoring, base ? &*base : nullptr, dir, log, timings);
+  if (rankine) stage = run_rankine(c, p, restoring, base ? &*base : nullptr, options, log, root_log, timings);
   if (c.run.method == "time-domain") stage = run_time_domain(c, p, restoring, dir, log, timings);
   if (stage)
     for (const auto& f : stage->files) outputs.push_back(f);
@@ -206,6 +216,7 @@ void run_case(const Case& c, const RunOptions& options, std::ostream& log) {
                            {"panels_whole_hull", static_cast<int64_t>(m.n_panels_full())},
                            {"symmetry", m.has_port_starboard_symmetry() ? "port-starboard" : "none"}}},
       {"threads", options.threads},
+      {"processes", static_cast<int64_t>(group.size())},
       {"timings_s", timings},
       {"outputs", outputs},
       {"warnings", warnings},
@@ -215,12 +226,19 @@ void run_case(const Case& c, const RunOptions& options, std::ostream& log) {
   std::string section = c.run.method;
   std::replace(section.begin(), section.end(), '-', '_');
   if (stage && !stage->details.empty()) report.insert(section, stage->details);
+  if (stage && !stage->sweep.empty()) report.insert("sweep", stage->sweep);
   std::ostringstream json;
   json << toml::json_formatter{report} << "\n";
   write_text_file(dir / "run.json", json.str());
   std::string written;
   for (const auto& f : outputs) written += (written.empty() ? "" : ", ") + f.value_or(std::string());
   log << "seakeep: wrote " << written << " to " << dir.string() << " in " << seconds_since(t_start) << " s\n";
+  if (stage && !stage->failures.empty()) {
+    for (const auto& f : stage->failures) log << "seakeep: failed: " << f << "\n";
+    throw IncompleteRunError(c.path.string() + ": " + std::to_string(stage->failures.size()) +
+                             " work unit(s) failed (listed above and in run.json sweep.failed_units); the first: " +
+                             stage->failures.front());
+  }
 }
 
 void write_case_mesh(const Case& c, const std::filesystem::path& output_dir, std::ostream& log) {

@@ -8,9 +8,11 @@
 
 #pragma once
 
+#include "seakeep/core/error.hpp"
 #include "seakeep/hydrostatics/hydrostatics.hpp"
 #include "seakeep/io/case_file.hpp"
 #include "seakeep/io/hull_from_case.hpp"
+#include "seakeep/io/process_group.hpp"
 
 #include <filesystem>
 #include <ostream>
@@ -34,10 +36,22 @@ struct PreparedHull {
 
 struct RunOptions {
   std::filesystem::path output_dir;
-  int threads = 0;  ///< 0: the default (all cores)
+  int threads = 0;                      ///< 0: the default (all cores)
+  bool resume = false;                  ///< reuse the valid checkpoints of output_dir/checkpoint (Rankine)
+  const ProcessGroup* group = nullptr;  ///< the processes of the run (mpirun); null: one process
 };
 
-/// Runs the case and writes its outputs into options.output_dir (created if needed).
+/// Failed work units of a sweep: the files of what succeeded are written, run.json lists each
+/// failed unit with its reason, and the run ends with this (exit status 1).
+class IncompleteRunError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// Runs the case and writes its outputs into options.output_dir (created if needed). Under
+/// several processes, every process prepares the hull and solves its share of the Rankine work
+/// units; rank 0 alone logs to `log` (the others' per-unit lines too) and writes the files.
+/// @throws IncompleteRunError after writing the outputs when a work unit failed.
 void run_case(const Case& c, const RunOptions& options, std::ostream& log);
 
 /// `seakeep mesh`: writes mesh.vtp and mesh.gdf of the case's hull into `output_dir`.

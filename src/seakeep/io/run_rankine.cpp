@@ -10,6 +10,8 @@
 #include "seakeep/frequency/beach_grid.hpp"
 #include "seakeep/frequency/rankine_solver.hpp"
 #include "seakeep/io/output_file.hpp"
+#include "seakeep/io/rankine_units.hpp"
+#include "seakeep/io/sweep.hpp"
 #include "seakeep/io/wave_pattern.hpp"
 #include "seakeep/io/wave_response_outputs.hpp"
 #include "seakeep/results/wave_grid.hpp"
@@ -19,6 +21,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -208,31 +211,25 @@ void check_speed_resolution(const RankineSetup& s, const RestoringAtSpeed& sp, S
   }
 }
 
-// A and B at the case's own radiation frequencies, one solve() each (for their timings).
-results::RadiationTable radiation_at(SpeedSolvers& solvers, double speed, const std::vector<double>& omegas,
-                                     frequency::PhaseTimings& timings, std::ostream& log) {
+// A and B at the case's own radiation frequencies, from their units' results.
+results::RadiationTable radiation_at(double speed, const std::vector<const RankineUnitResult*>& units,
+                                     frequency::PhaseTimings& timings) {
   results::RadiationTable table;
   table.speed = speed;
-  for (std::size_t k = 0; k < omegas.size(); ++k) {
-    const auto t0 = Clock::now();
-    const frequency::FrequencyResult r = solvers.at(omegas[k]).solve(omegas[k]);
-    table.omega.push_back(omegas[k]);
-    table.added_mass.push_back(r.radiation.added_mass);
-    table.damping.push_back(r.radiation.damping);
-    add(timings, r.timings);
-    log << "seakeep: rankine: radiation frequency " << k + 1 << "/" << omegas.size() << ", omega = " << omegas[k]
-        << " rad/s, " << seconds_since(t0) << " s\n";
+  for (const RankineUnitResult* u : units) {
+    table.omega.push_back(u->result.omega);
+    table.added_mass.push_back(u->result.radiation.added_mass);
+    table.damping.push_back(u->result.radiation.damping);
+    add(timings, u->result.timings);
   }
   results::validate(table);
   return table;
 }
 
 // The wave elevation of every radiation mode and of the diffraction at every heading at
-// encounter frequency omega_nd sqrt(g/L): one more solve(), then the .vtp and the .csv.
-std::vector<std::string> write_wave_pattern(const RankineSetup& s, SpeedSolvers& solvers, const RestoringAtSpeed& sp,
-                                            double omega_nd, frequency::PhaseTimings& timings,
-                                            const std::filesystem::path& dir, std::ostream& log) {
-  const auto t0 = Clock::now();
+// encounter frequency omega_nd sqrt(g/L): one more solve(), then the texts of the .vtp and the .csv.
+RankineUnitResult wave_pattern(const RankineSetup& s, SpeedSolvers& solvers, const RestoringAtSpeed& sp,
+                               double omega_nd) {
   const double omega = omega_nd * std::sqrt(s.g() / s.length());
   WavePattern pattern{sp.froude, sp.speed, omega, omega_nd, {mode_names, mode_names + 6}, {}};
   std::vector<frequency::IncidentWave> waves;
@@ -240,26 +237,25 @@ std::vector<std::string> write_wave_pattern(const RankineSetup& s, SpeedSolvers&
     waves.push_back(frequency::incident_wave_at_encounter(omega, sp.speed, s.frequencies.headings[h], s.g()));
     pattern.problems.push_back(heading_label(s.c.run.headings_deg[h]));
   }
-  const frequency::FrequencyResult r = solvers.at(omega).solve(omega, waves, /*with_elevation=*/true);
+  RankineUnitResult out;
+  frequency::FrequencyResult r = solvers.at(omega).solve(omega, waves, /*with_elevation=*/true);
   const freesurface::FreeSurfaceGrid& grid = solvers.grid();
-  add(timings, r.timings);
   pattern.elevation.resize(r.elevation->radiation.rows(), static_cast<Eigen::Index>(pattern.problems.size()));
   pattern.elevation << r.elevation->radiation, r.elevation->diffraction;
   const std::string stem = wave_pattern_stem(sp.froude, omega_nd);
-  const std::vector<std::string> files{"freesurface_" + stem + ".vtp", "wave_pattern_" + stem + ".csv"};
-  write_text_file(dir / files[0], wave_pattern_vtp(grid, pattern));
-  write_text_file(dir / files[1], wave_pattern_csv(grid, pattern));
-  log << "seakeep: rankine: wave pattern at omega sqrt(L/g) = " << omega_nd << " (omega = " << omega << " rad/s), "
-      << seconds_since(t0) << " s\n";
-  return files;
+  out.files = {{"freesurface_" + stem + ".vtp", wave_pattern_vtp(grid, pattern)},
+               {"wave_pattern_" + stem + ".csv", wave_pattern_csv(grid, pattern)}};
+  out.result.omega = omega;
+  out.result.timings = r.timings;
+  return out;
 }
 
-SpeedSolution solve_speed(const RankineSetup& s, const RestoringAtSpeed& sp, SolverStage& stage,
-                          const std::filesystem::path& dir, std::ostream& log) {
-  SpeedCondition condition = speed_condition(s.c, s.frequencies, s.length(), sp.speed);
+// What the root logs of a speed before its units run: the radiation condition and, for the
+// shifted collocation, the resolution check and the tau warning.
+void announce_speed(const RankineSetup& s, const RestoringAtSpeed& sp, const SpeedCondition& condition,
+                    SolverStage& stage, std::ostream& log) {
   log << "seakeep: rankine: Fr " << sp.froude << " (U = " << sp.speed << " m/s): radiation condition " << condition.name()
-      << " (" << condition.reason << "); building the influence blocks\n";
-  SpeedSolvers solvers(s, sp, condition, log);
+      << " (" << condition.reason << ")\n";
   if (!condition.beach()) {
     check_speed_resolution(s, sp, stage, log);
     // Measured on Journee III at Fr 0.2 (docs/theory/zero-speed.md): on the thesis's grid the
@@ -277,13 +273,57 @@ SpeedSolution solve_speed(const RankineSetup& s, const RestoringAtSpeed& sp, Sol
       stage.warnings.push_back(line);
     }
   }
+}
+
+// The work units of one speed, in the order one process solves them: the encounter frequencies
+// of the wave grid exactly as wave_results groups them (a pass that records its calls), the
+// radiation frequencies, the wave patterns.
+std::vector<RankineUnit> speed_units(const RankineSetup& s, const RestoringAtSpeed& sp, std::size_t k) {
+  std::vector<RankineUnit> units;
+  const results::WaveGrid grid = results::make_wave_grid(sp.speed, s.frequencies.headings, s.frequencies.omega_wave, s.g());
+  (void)frequency::wave_results(
+      [&](double omega, std::span<const frequency::IncidentWave> waves) {
+        units.push_back({k, RankineUnitKind::wave, sp.froude, sp.speed, omega, 0.0, {waves.begin(), waves.end()}});
+        frequency::FrequencyResult zero;  // only the grouping is wanted here
+        zero.excitation.assign(waves.size(), results::Vector6c::Zero());
+        return zero;
+      },
+      grid);
+  for (const double omega : s.frequencies.omega_radiation)
+    units.push_back({k, RankineUnitKind::radiation, sp.froude, sp.speed, omega, 0.0, {}});
+  for (const double omega_nd : s.c.free_surface.wave_pattern_omega_nd)
+    units.push_back({k, RankineUnitKind::pattern, sp.froude, sp.speed, omega_nd * std::sqrt(s.g() / s.length()),
+                     omega_nd, {}});
+  return units;
+}
+
+// A relative cost for the balance: a solve per unit (the beach's grid grows with the longest
+// wavelength, g / omega^2, and so its unknowns), each wave a little more.
+double unit_cost(const RankineUnit& u, const SpeedCondition& condition, double g, double length) {
+  double cost = 1.0 + 0.02 * static_cast<double>(u.waves.size());
+  if (condition.beach()) cost *= 1.0 + std::min(4.0, 2.0 * std::numbers::pi * g / (u.omega * u.omega) / length);
+  return cost;
+}
+
+// The coefficients of one speed from its units (rank 0): the wave grid through wave_results
+// with each encounter frequency's stored result, the radiation frequencies, the patterns'
+// timings. `units` are the speed's results in speed_units order.
+SpeedSolution assemble_speed(const RankineSetup& s, const RestoringAtSpeed& sp, SpeedCondition condition,
+                             const std::vector<RankineUnit>& defs, const std::vector<const RankineUnitResult*>& units) {
   SpeedSolution out;
   const results::WaveGrid grid = results::make_wave_grid(sp.speed, s.frequencies.headings, s.frequencies.omega_wave, s.g());
+  std::size_t next = 0;
   frequency::WaveResults wave = frequency::wave_results(
-      [&solvers](double omega, std::span<const frequency::IncidentWave> waves) {
-        return solvers.at(omega).solve(omega, waves);
+      [&](double omega, std::span<const frequency::IncidentWave> waves) {
+        SEAKEEP_REQUIRE(next < units.size() && defs[next].kind == RankineUnitKind::wave && defs[next].omega == omega &&
+                            defs[next].waves.size() == waves.size(),
+                        "work unit " << next << " of Fr " << sp.froude << " does not match encounter frequency " << omega);
+        return units[next++]->result;
       },
-      grid, &log);
+      grid);
+  std::vector<const RankineUnitResult*> radiation, patterns;
+  for (std::size_t i = next; i < units.size(); ++i)
+    (defs[i].kind == RankineUnitKind::radiation ? radiation : patterns).push_back(units[i]);
   out.timings = wave.timings;
   out.n_frequencies = wave.radiation.n_frequencies() + s.frequencies.omega_radiation.size();
   SpeedCoefficients& k = out.coefficients;
@@ -293,14 +333,15 @@ SpeedSolution solve_speed(const RankineSetup& s, const RestoringAtSpeed& sp, Sol
   if (s.frequencies.omega_radiation.empty()) {
     k.radiation = std::move(wave.radiation);
   } else {
-    k.radiation = radiation_at(solvers, sp.speed, s.frequencies.omega_radiation, out.timings, log);
+    k.radiation = radiation_at(sp.speed, radiation, out.timings);
     k.common_radiation = k.radiation;
   }
-  for (const double omega_nd : s.c.free_surface.wave_pattern_omega_nd)
-    for (auto& f : write_wave_pattern(s, solvers, sp, omega_nd, out.timings, dir, log)) stage.files.push_back(std::move(f));
-  out.build_seconds = solvers.build_seconds;
-  out.min_fs_panels = solvers.min_fs_panels;
-  out.max_fs_panels = solvers.max_fs_panels;
+  for (const RankineUnitResult* u : patterns) add(out.timings, u->result.timings);
+  for (const RankineUnitResult* u : units) {
+    out.build_seconds += u->build_seconds;
+    out.min_fs_panels = out.min_fs_panels == 0 ? u->fs_panels : std::min(out.min_fs_panels, u->fs_panels);
+    out.max_fs_panels = std::max(out.max_fs_panels, u->fs_panels);
+  }
   out.condition = std::move(condition);
   return out;
 }
@@ -403,8 +444,11 @@ void require_rankine_frequencies(const Case& c, const std::vector<RestoringAtSpe
 }
 
 SolverStage run_rankine(const Case& c, const PreparedHull& p, const std::vector<RestoringAtSpeed>& speeds,
-                        const UnitSpeedBaseFlow* base, const std::filesystem::path& dir, std::ostream& log,
-                        toml::table& timings) {
+                        const UnitSpeedBaseFlow* base, const RunOptions& options, std::ostream& log,
+                        std::ostream& unit_log, toml::table& timings) {
+  const std::filesystem::path& dir = options.output_dir;
+  const ProcessGroup one;
+  const ProcessGroup& group = options.group != nullptr ? *options.group : one;
   const auto t0 = Clock::now();
   // At zero speed the double-body flow is absent (there is none) and both linearizations coincide.
   const bool double_body = c.run.linearization == "double-body" && base != nullptr && base->solution;
@@ -430,25 +474,141 @@ SolverStage run_rankine(const Case& c, const PreparedHull& p, const std::vector<
         << " m\n";
 
   SolverStage stage;
+  // The work units of every speed, run over the processes (io/sweep.hpp), checkpointed as each
+  // completes; a failed unit leaves its speed out of the coefficient files.
+  std::vector<RankineUnit> units;
+  std::vector<std::size_t> first_unit;
+  for (std::size_t k = 0; k < speeds.size(); ++k) {
+    if (group.is_root()) announce_speed(setup, speeds[k], conditions[k], stage, log);
+    first_unit.push_back(units.size());
+    for (auto& u : speed_units(setup, speeds[k], k)) units.push_back(std::move(u));
+  }
+  first_unit.push_back(units.size());
+  std::vector<SweepUnit> sweep_units;
+  for (const auto& u : units)
+    sweep_units.push_back(sweep_unit(c, u, unit_cost(u, conditions[u.speed], setup.g(), setup.length())));
+  log << "seakeep: rankine: " << units.size() << " work units (encounter frequencies, radiation frequencies, wave "
+      << "patterns) over " << group.size() << " process" << (group.size() == 1 ? "" : "es") << "\n";
+  std::unique_ptr<SpeedSolvers> solvers;  // of one speed at a time: a process takes its units in order
+  std::size_t solvers_speed = speeds.size();
+  const std::vector<UnitOutcome> outcomes = run_sweep(
+      sweep_units,
+      [&](std::size_t i) {
+        const RankineUnit& u = units[i];
+        const RestoringAtSpeed& sp = speeds[u.speed];
+        double built = 0.0;
+        if (!solvers || solvers_speed != u.speed) {  // (a build that threw is tried again by the next unit)
+          solvers.reset();
+          solvers = std::make_unique<SpeedSolvers>(setup, sp, conditions[u.speed], log);
+          solvers_speed = u.speed;
+        } else {
+          built = solvers->build_seconds;
+        }
+        RankineUnitResult r;
+        if (u.kind == RankineUnitKind::pattern) {
+          r = wave_pattern(setup, *solvers, sp, u.omega_nd);
+        } else {
+          r.result = solvers->at(u.omega).solve(u.omega, u.waves);
+          r.result.omega = u.omega;
+          r.result.froude_krylov.clear();
+          r.result.elevation.reset();
+        }
+        r.build_seconds = solvers->build_seconds - built;
+        r.fs_panels = solvers->grid().n_panels();
+        return to_payload(r);
+      },
+      {dir / "checkpoint", case_fingerprint(c, p), options.resume, &group}, unit_log);
+  solvers.reset();
+  if (!group.is_root()) return stage;  // rank 0 writes the files
+
+  std::vector<RankineUnitResult> results(units.size());
+  std::size_t n_reused = 0, n_failed = 0;
+  toml::array failed;
+  for (std::size_t i = 0; i < units.size(); ++i) {
+    if (outcomes[i].done) {
+      results[i] = from_payload(outcomes[i].payload);
+      n_reused += outcomes[i].reused ? 1 : 0;
+    } else {
+      ++n_failed;
+      const RankineUnit& u = units[i];
+      stage.failures.push_back(outcomes[i].failure);
+      toml::array headings;
+      for (const auto& w : u.waves) headings.push_back(w.heading * 180.0 / std::numbers::pi);
+      failed.push_back(toml::table{{"unit", static_cast<int64_t>(i + 1)},
+                                   {"kind", u.kind == RankineUnitKind::wave        ? "encounter-frequency"
+                                            : u.kind == RankineUnitKind::radiation ? "radiation-frequency"
+                                                                                   : "wave-pattern"},
+                                   {"froude", u.froude},
+                                   {"speed", u.speed_ms},
+                                   {"omega", u.omega},
+                                   {"headings_deg", headings},
+                                   {"rank", static_cast<int64_t>(outcomes[i].rank)},
+                                   {"reason", outcomes[i].failure}});
+    }
+  }
   std::vector<SpeedCoefficients> coefficients;
-  toml::array speed_reports;
-  for (const auto& sp : speeds) {
+  toml::array speed_reports, missing_speeds;
+  for (std::size_t k = 0; k < speeds.size(); ++k) {
+    const RestoringAtSpeed& sp = speeds[k];
+    const std::vector<RankineUnit> defs(units.begin() + static_cast<std::ptrdiff_t>(first_unit[k]),
+                                        units.begin() + static_cast<std::ptrdiff_t>(first_unit[k + 1]));
+    std::vector<const RankineUnitResult*> speed_results;
+    bool complete = true;
+    for (std::size_t i = first_unit[k]; i < first_unit[k + 1]; ++i) {
+      speed_results.push_back(&results[i]);
+      complete = complete && outcomes[i].done;
+      if (outcomes[i].done && units[i].kind == RankineUnitKind::pattern)
+        for (const auto& [name, text] : results[i].files) {
+          write_text_file(dir / name, text);
+          stage.files.push_back(name);
+        }
+    }
+    if (!complete) {
+      missing_speeds.push_back(sp.froude);
+      continue;
+    }
     try {
-      SpeedSolution s = solve_speed(setup, sp, stage, dir, log);
-      speed_reports.push_back(speed_report(sp, s));
-      coefficients.push_back(std::move(s.coefficients));
+      SpeedSolution solution = assemble_speed(setup, sp, conditions[k], defs, speed_results);
+      speed_reports.push_back(speed_report(sp, solution));
+      coefficients.push_back(std::move(solution.coefficients));
     } catch (...) {
       std::throw_with_nested(Error("Rankine solver at Fr " + format_double(sp.froude) + " (U = " +
                                    format_double(sp.speed) + " m/s)"));
     }
+  }
+  stage.sweep = toml::table{{"processes", static_cast<int64_t>(group.size())},
+                            {"work_units", static_cast<int64_t>(units.size())},
+                            {"reused_from_checkpoints", static_cast<int64_t>(n_reused)},
+                            {"computed", static_cast<int64_t>(units.size() - n_reused - n_failed)},
+                            {"failed", static_cast<int64_t>(n_failed)},
+                            {"checkpoint_folder", "checkpoint"}};
+  if (n_failed > 0) {
+    stage.sweep.insert("failed_units", failed);
+    stage.sweep.insert("speeds_left_out_froude", missing_speeds);
   }
   if (!c.free_surface.wave_pattern_omega_nd.empty()) {
     write_text_file(dir / "waterline.csv", waterline_csv(setup.waterline));
     stage.files.emplace_back("waterline.csv");
   }
   const std::string solver = "Rankine panel method, " + c.run.linearization + " linearization";
-  for (auto& f : write_wave_responses(c, p, coefficients, solver, dir, log)) stage.files.push_back(std::move(f));
+  if (!coefficients.empty())
+    for (auto& f : write_wave_responses(c, p, coefficients, solver, dir, log)) stage.files.push_back(std::move(f));
+  std::string failure_note;
+  if (n_failed > 0) {
+    std::ostringstream os;
+    os << n_failed << " of " << units.size() << " work units failed (run.json sweep.failed_units): ";
+    if (coefficients.empty())
+      os << "no speed is complete, so radiation.csv, excitation.csv, motions.csv, hydrodynamics.nc, the WAMIT files "
+            "and statistics.csv were not written; ";
+    else
+      os << "the coefficient files hold only the complete speeds; ";
+    os << "left out: Fr";
+    for (const auto& fr : missing_speeds) os << " " << format_double(fr.value_or(0.0));
+    os << "; the completed units are kept in checkpoint/ for --resume";
+    failure_note = os.str();
+  }
   stage.notes = rankine_notes(setup, conditions);
+  if (!failure_note.empty()) stage.notes.push_back(failure_note);
   const std::size_t n_hull = p.hull.mesh.n_panels();
   stage.details = toml::table{{"linearization", c.run.linearization},
                               {"force_form", "pressure"},

@@ -31,11 +31,16 @@ namespace seakeep::io {
 /// @throws InputError naming the case file, the speed, the frequency and tau.
 void require_rankine_frequencies(const Case& c, const std::vector<RestoringAtSpeed>& speeds, double length);
 
-/// Runs the Rankine solver for every speed and writes its outputs into `dir`. `base` is the
-/// double-body flow of the run (required for run.linearization = "double-body"). Adds the
-/// stage's total time to `timings` (key "rankine").
+/// Runs the Rankine solver for every speed and writes its outputs into options.output_dir.
+/// `base` is the double-body flow of the run (required for run.linearization = "double-body").
+/// The work units (speed x encounter frequency, radiation frequencies, wave patterns) run over
+/// options.group's processes, each checkpointed in output_dir/checkpoint as it completes
+/// (options.resume reuses valid ones); only rank 0 writes files and returns a full stage. A
+/// failed unit is listed in stage.failures and stage.sweep, and its speed is left out of the
+/// coefficient files. `log` is the run's log (rank 0), `unit_log` gets the per-unit lines of
+/// every process. Adds the stage's total time to `timings` (key "rankine").
 [[nodiscard]] SolverStage run_rankine(const Case& c, const PreparedHull& p, const std::vector<RestoringAtSpeed>& speeds,
-                                      const UnitSpeedBaseFlow* base, const std::filesystem::path& dir,
-                                      std::ostream& log, toml::table& timings);
+                                      const UnitSpeedBaseFlow* base, const RunOptions& options, std::ostream& log,
+                                      std::ostream& unit_log, toml::table& timings);
 
 }  // namespace seakeep::io

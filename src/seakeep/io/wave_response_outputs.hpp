@@ -57,6 +57,8 @@ struct SolverStage {
   std::vector<std::string> notes;     ///< run.json notes (conventions and choices of the method)
   std::vector<std::string> warnings;  ///< run.json warnings (already logged)
   toml::table details;                ///< run.json section of the method
+  toml::table sweep;                  ///< run.json "sweep": processes, work units, reused, failed
+  std::vector<std::string> failures;  ///< work units that failed, each with its reason (exit non-zero)
 };
 
 /// Solves the equation of motion per speed and writes the outputs into `dir`; `solver` names
