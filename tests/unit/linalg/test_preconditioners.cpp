@@ -186,6 +186,39 @@ TEST_F(Preconditioned, BlockJacobiReducesTheIterationCount) {
   EXPECT_EQ(jacobi.factorization().factor_nonzeros, 50 * 50 * 50);
 }
 
+TEST_F(Preconditioned, EightRightHandSidesBehaveAsOneAtATime) {
+  // Eight columns through one block-Jacobi GMRES: wide enough that, with OpenMP, the per-column
+  // orthogonalization (8 x 2500 x (j + 1) >= 2^20 from step 52) and the block solves
+  // (125000 x 8 >= 2^20 entries) run threaded; each column must still behave as if alone.
+  const MatrixXc b = random_block(n, 8, 23);
+  const MatrixXc reference = Eigen::SparseLU<SparseMatrixXc>(*a_).solve(b);
+  const seakeep::linalg::BlockJacobi jacobi(n, seakeep::linalg::BlockJacobi::contiguous_sets(n, 50),
+                                            [&](std::span<const Index> set) {
+                                              MatrixXc block(static_cast<Index>(set.size()),
+                                                             static_cast<Index>(set.size()));
+                                              for (std::size_t r = 0; r < set.size(); ++r)
+                                                for (std::size_t c = 0; c < set.size(); ++c)
+                                                  block(static_cast<Index>(r), static_cast<Index>(c)) =
+                                                      a_->coeff(set[r], set[c]);
+                                              return block;
+                                            });
+  const Solve all = solve(*a_, jacobi.linear_operator(), b);
+  const Solve first = solve(*a_, jacobi.linear_operator(), b.col(0));
+  EXPECT_TRUE(all.report.converged());
+  // Rounding differs between 1- and 8-column products (blocked triangular solves), which may
+  // move the step where the residual crosses 1e-8 by one or two.
+  EXPECT_NEAR(all.report.columns[0].iterations, first.report.columns[0].iterations, 2);
+  for (int c = 0; c < 8; ++c) {
+    // Residual <= 1e-8 and cond ~ 1e3: forward error ~1e-5 at worst, 1e-4 leaves margin.
+    EXPECT_LT((all.x.col(c) - reference.col(c)).norm() / reference.col(c).norm(), 1e-4) << c;
+    EXPECT_LE(all.report.columns[static_cast<std::size_t>(c)].relative_residual, 1e-8) << c;
+  }
+  std::cout << "block Jacobi (50), 8 columns: " << all.report.max_iterations() << " iterations, "
+            << all.report.block_applications << " block applications, " << all.report.seconds
+            << " s (one column alone: " << first.report.max_iterations() << " iterations, "
+            << first.report.seconds << " s)\n";
+}
+
 TEST(Preconditioners, ApplyToABlockMatchesTheFactoredMatrix) {
   // M^{-1} (M x) = x for each preconditioner when M is the matrix it factors exactly: SparseLU
   // of a small sparse matrix, and block Jacobi of a block-diagonal one given as a vector of
