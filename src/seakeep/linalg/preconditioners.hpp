@@ -88,8 +88,11 @@ class SparseLuPreconditioner {
 };
 
 struct IncompleteLutOptions {
-  double drop_tolerance = 1e-4;  ///< entries below this times the row's norm are dropped
-  int fill_factor = 10;          ///< keeps about fill_factor x nnz(row) entries per row of L and of U
+  /// Entries below drop_tolerance x (the norm of the current row of S) are dropped; a zero pivot
+  /// is replaced by sqrt(drop_tolerance) x that norm (Eigen's rule), so ILUT does not fail on it.
+  double drop_tolerance = 1e-4;
+  /// Keeps about fill_factor x (mean nonzeros per row of S) / 2 entries per row in L, as many in U.
+  int fill_factor = 10;
 };
 
 /// M = L U, an incomplete LU with dual threshold of a sparse matrix (Eigen::IncompleteLUT, Saad's
