@@ -297,12 +297,32 @@ std::vector<RankineUnit> speed_units(const RankineSetup& s, const RestoringAtSpe
   return units;
 }
 
-// A relative cost for the balance: a solve per unit (the beach's grid grows with the longest
-// wavelength, g / omega^2, and so its unknowns), each wave a little more.
-double unit_cost(const RankineUnit& u, const SpeedCondition& condition, double g, double length) {
-  double cost = 1.0 + 0.02 * static_cast<double>(u.waves.size());
-  if (condition.beach()) cost *= 1.0 + std::min(4.0, 2.0 * std::numbers::pi * g / (u.omega * u.omega) / length);
-  return cost;
+// The estimated cost of a unit, for the balance between processes: LU of the two parities
+// ~ N^3 (N = hull + free-surface panels) and, with the beach, the unit's own influence build
+// ~ 9300 N^2 (the ratio measured on Wigley III, N = 1060: build 1.5 s, two LUs 0.17 s); the beach's
+// grid is built here (cheap: no influence) to count its panels. A grid that cannot be built
+// gives the unit a nominal cost (it will fail at once).
+double unit_cost(const RankineSetup& s, const RankineUnit& u, const SpeedCondition& condition,
+                 const RestoringAtSpeed& sp) {
+  constexpr double build_per_lu = 9300.0;
+  double n_fs = s.grid ? static_cast<double>(s.grid->n_panels()) : 0.0;
+  if (condition.beach()) {
+    const FreeSurfaceInput& fs = s.c.free_surface;
+    const frequency::BeachGridSettings settings{.panels_per_length = fs.panels_per_length,
+                                                .growth = fs.growth,
+                                                .waterline_rows = fs.waterline_rows};
+    try {
+      n_fs = static_cast<double>(freesurface::FreeSurfaceGrid(s.waterline, frequency::beach_grid_options(
+                                                                               s.waterline, u.omega, sp.speed, s.g(),
+                                                                               condition.condition, settings))
+                                     .n_panels());
+    } catch (const std::exception&) {
+      n_fs = 0.0;
+    }
+  }
+  const double n = static_cast<double>(s.p.hull.mesh.n_panels()) + n_fs;
+  const double waves = 1.0 + 0.02 * static_cast<double>(std::max<std::size_t>(u.waves.size(), 1));
+  return n * n * (n * waves + (condition.beach() ? build_per_lu : 0.0));
 }
 
 // The coefficients of one speed from its units (rank 0): the wave grid through wave_results
@@ -486,7 +506,7 @@ SolverStage run_rankine(const Case& c, const PreparedHull& p, const std::vector<
   first_unit.push_back(units.size());
   std::vector<SweepUnit> sweep_units;
   for (const auto& u : units)
-    sweep_units.push_back(sweep_unit(c, u, unit_cost(u, conditions[u.speed], setup.g(), setup.length())));
+    sweep_units.push_back(sweep_unit(c, u, unit_cost(setup, u, conditions[u.speed], speeds[u.speed])));
   log << "seakeep: rankine: " << units.size() << " work units (encounter frequencies, radiation frequencies, wave "
       << "patterns) over " << group.size() << " process" << (group.size() == 1 ? "" : "es") << "\n";
   std::unique_ptr<SpeedSolvers> solvers;  // of one speed at a time: a process takes its units in order

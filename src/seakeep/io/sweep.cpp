@@ -233,9 +233,10 @@ std::vector<UnitOutcome> run_sweep(const std::vector<SweepUnit>& units,
   const std::vector<int> owner = assign_units(costs, group.size());
   std::size_t mine = 0;
   for (const int o : owner) mine += o == group.rank() ? 1 : 0;
+  // Each line is written at once: the processes share the terminal.
   if (group.distributed())
-    log << "seakeep: rank " << group.rank() << " of " << group.size() << ": " << mine << " of " << pending.size()
-        << " work units\n";
+    log << ("seakeep: rank " + std::to_string(group.rank()) + " of " + std::to_string(group.size()) + ": " +
+            std::to_string(mine) + " of " + std::to_string(pending.size()) + " work units\n");
 
   // This process's units, each checkpointed at once; a failure is recorded and the next goes on.
   RecordWriter mine_out;
@@ -260,10 +261,12 @@ std::vector<UnitOutcome> run_sweep(const std::vector<SweepUnit>& units,
       o.failure = units[i].name + ": unknown failure";
     }
     ++n_done;
-    log << prefix << "unit " << i + 1 << "/" << units.size() << " (" << n_done << "/" << mine << " here): "
-        << units[i].name << (o.done ? ", " : ": FAILED, ")
-        << std::chrono::duration<double>(Clock::now() - t0).count() << " s\n";
-    if (!o.done) log << prefix << "unit " << i + 1 << " failed: " << o.failure << "\n";
+    std::ostringstream line;
+    line << prefix << "unit " << i + 1 << "/" << units.size() << " (" << n_done << "/" << mine << " here): "
+         << units[i].name << (o.done ? ", " : ": FAILED, ") << std::chrono::duration<double>(Clock::now() - t0).count()
+         << " s\n";
+    if (!o.done) line << prefix << "unit " << i + 1 << " failed: " << o.failure << "\n";
+    log << line.str();
     if (group.distributed()) {
       mine_out.add(i).add(std::size_t{o.done ? 1u : 0u});
       mine_out.add_text(o.done ? o.payload : o.failure);
