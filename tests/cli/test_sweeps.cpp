@@ -89,6 +89,15 @@ void expect_same_files(const fs::path& a, const fs::path& b) {
   for (const auto& name : names) EXPECT_TRUE(file_text(a / name) == file_text(b / name)) << name << " differs";
 }
 
+// run.json with the values that may differ between process counts blanked: the timings and the
+// process counts (docs/running-large-sweeps.md).
+std::string run_json_without_timings(const fs::path& dir) {
+  static const std::regex varying(
+      "(\"(assembly|factorization|forces|influence_build|solves|double_body_flow|mesh_and_hydrostatics|rankine|"
+      "total|write_outputs|processes)\" : )[-0-9.e+]+");
+  return std::regex_replace(file_text(dir / "run.json"), varying, "$1X");
+}
+
 std::vector<fs::path> checkpoints(const fs::path& dir) {
   std::vector<fs::path> files;
   if (!fs::exists(dir / "checkpoint")) return files;
@@ -136,6 +145,8 @@ TEST(Sweep, TwoMpiProcessesWriteTheSameFilesAsOne) {
   EXPECT_NE(json.find("\"processes\" : 2"), std::string::npos) << json;
   EXPECT_NE(json.find("\"threads\" : 1"), std::string::npos);
   EXPECT_EQ(checkpoints(out).size(), n_units);
+  // run.json differs in the timings and the process counts only (the case path and outputs alike).
+  EXPECT_EQ(run_json_without_timings(reference()), run_json_without_timings(out));
 }
 
 TEST(Sweep, ResumeRecomputesOnlyTheDeletedUnits) {
