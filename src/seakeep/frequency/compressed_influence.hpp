@@ -53,6 +53,8 @@ class CompressedInfluence {
   [[nodiscard]] int surface_component(int parity, Quantity q) const { return surface_entries_.component(parity, q); }
   /// Whether the free-surface rows hold quantity q.
   [[nodiscard]] bool has(Quantity q) const { return surface_entries_.holds(q); }
+  [[nodiscard]] const hmatrix::HMatrix& hull_matrix() const { return hull_; }
+  [[nodiscard]] const hmatrix::HMatrix& surface_matrix() const { return surface_; }
   [[nodiscard]] const hmatrix::HMatrixStats& hull_stats() const { return hull_.stats(); }
   [[nodiscard]] const hmatrix::HMatrixStats& surface_stats() const { return surface_.stats(); }
   [[nodiscard]] std::size_t bytes() const { return hull_.stats().bytes() + surface_.stats().bytes(); }

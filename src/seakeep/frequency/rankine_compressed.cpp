@@ -64,9 +64,47 @@ void RankineSolver::build_compressed(const mesh::PanelMesh& hull, const freesurf
       hull, grid.mesh(), std::move(hull_targets), surface_points_, gradient, lateral_flow_,
       hmatrix::HMatrixOptions{.tolerance = o.compression_tolerance, .eta = o.eta, .min_low_rank_size = 16}, o.leaf_size);
 
+  if (o.preconditioner != Preconditioner::block_jacobi)
+    collect_near_field();
+  else
+    collect_groups();
+}
+
+void RankineSolver::collect_near_field() {
+  const std::vector<hmatrix::Box> boxes = compressed_->column_boxes();
+  std::vector<Index> point_row(surface_points_.size(), -1);  // free-surface point -> its row
+  for (std::size_t r = 0; r < n_fs_; ++r) point_row[row_point_[r]] = static_cast<Index>(r);
+  const double radius = linear_options_.near_field_radius;
+  auto collect = [&](const hmatrix::HMatrix& h, bool hull_rows, NearField& out) {
+    std::vector<double> values;
+    h.for_each_dense_block([&](std::span<const Index> rows, std::span<const Index> cols,
+                               std::span<const Eigen::MatrixXd> blocks) {
+      for (std::size_t a = 0; a < rows.size(); ++a) {
+        const auto t = static_cast<std::size_t>(rows[a]);
+        const Index row = hull_rows ? rows[a] : point_row[t];
+        if (row < 0) continue;
+        const Vec3& x = hull_rows ? hull_points_[t] : surface_points_[t];
+        for (std::size_t b = 0; b < cols.size(); ++b) {
+          const hmatrix::Box& box = boxes[static_cast<std::size_t>(cols[b])];
+          if ((x - box.center()).norm() > radius * box.diameter()) continue;
+          out.rows.push_back(row);
+          out.cols.push_back(cols[b]);
+          for (const auto& k : blocks) values.push_back(k(static_cast<Index>(a), static_cast<Index>(b)));
+        }
+      }
+    });
+    const auto nc = static_cast<Index>(h.n_components());
+    out.values = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+        values.data(), static_cast<Index>(out.rows.size()), nc);
+  };
+  collect(compressed_->hull_matrix(), true, near_hull_);
+  collect(compressed_->surface_matrix(), false, near_surface_);
+}
+
+void RankineSolver::collect_groups() {
   // Block-Jacobi groups: the leaves of a cluster tree of the unknowns' panels, with the exact
   // entries of their diagonal blocks kept for every frequency (only the coefficients change).
-  const hmatrix::ClusterTree tree(compressed_->column_boxes(), o.preconditioner_block);
+  const hmatrix::ClusterTree tree(compressed_->column_boxes(), linear_options_.preconditioner_block);
   for (const auto& node : tree.nodes()) {
     if (!node.is_leaf()) continue;
     // Hull unknowns first, so the group's rows split into hull and free-surface rows.
@@ -120,37 +158,16 @@ RankineSolver::MatrixXc RankineSolver::solve_compressed(const Parity& p,
         y.row(nb + r) += coefficient(r, used[u]) * k[u].row(static_cast<Index>(row_point_[static_cast<std::size_t>(r)]));
   };
 
-  // The diagonal blocks at this frequency from the stored entries.
   auto t0 = Clock::now();
-  std::vector<std::vector<Index>> sets;
-  std::vector<MatrixXc> blocks(groups_.size());
-  for (const auto& g : groups_) sets.push_back(g.unknowns);
-  const auto n_groups = static_cast<std::ptrdiff_t>(groups_.size());
-#ifdef SEAKEEP_WITH_OPENMP
-#pragma omp parallel for schedule(dynamic, 1)
-#endif
-  for (std::ptrdiff_t k = 0; k < n_groups; ++k) {
-    const PreconditionerGroup& g = groups_[static_cast<std::size_t>(k)];
-    const auto size = static_cast<Index>(g.unknowns.size());
-    MatrixXc& block = blocks[static_cast<std::size_t>(k)];
-    block.setZero(size, size);
-    if (g.n_hull > 0)
-      block.topRows(g.n_hull) = g.hull[static_cast<std::size_t>(compressed_->hull_component(p.index, Quantity::normal_velocity))].cast<Complex>();
-    for (std::size_t u = 0; u < used.size(); ++u) {
-      const Eigen::MatrixXd& kb = g.surface[static_cast<std::size_t>(compressed_->surface_component(p.index, which[u]))];
-      for (Index i = g.n_hull; i < size; ++i) {
-        const Index r = g.unknowns[static_cast<std::size_t>(i)] - nb;
-        block.row(i) += coefficient(r, used[u]) * kb.row(i - g.n_hull).cast<Complex>();
-      }
-    }
-  }
-  const linalg::BlockJacobi jacobi(n, std::move(sets), std::move(blocks));
+  const linalg::LinearOperator preconditioner = linear_options_.preconditioner == Preconditioner::block_jacobi
+                                                    ? block_jacobi(p, coefficient, used, which)
+                                                    : near_field_preconditioner(p, coefficient, used, which);
   report.preconditioner_seconds = seconds_since(t0);
   timings.factorization += report.preconditioner_seconds;
 
   t0 = Clock::now();
   MatrixXc x;
-  const linalg::GmresReport g = linalg::gmres(a, jacobi.linear_operator(), rhs, x,
+  const linalg::GmresReport g = linalg::gmres(a, preconditioner, rhs, x,
                                               {.tolerance = linear_options_.gmres_tolerance,
                                                .restart = linear_options_.gmres_restart,
                                                .max_iterations = linear_options_.gmres_max_iterations});
@@ -166,6 +183,66 @@ RankineSolver::MatrixXc RankineSolver::solve_compressed(const Parity& p,
     throw ConvergenceError(m.str(), g.max_iterations(), g.max_residual());
   }
   return x;
+}
+
+linalg::LinearOperator RankineSolver::near_field_preconditioner(const Parity& p,
+                                                               const Eigen::Matrix<Complex, Eigen::Dynamic, 7>& coefficient,
+                                                               std::span<const int> used,
+                                                               std::span<const Quantity> which) const {
+  const auto nb = static_cast<Index>(n_hull_);
+  const auto n = static_cast<Index>(n_hull_ + n_fs_);
+  std::vector<Eigen::Triplet<Complex>> entries;
+  entries.reserve(near_hull_.rows.size() + near_surface_.rows.size());
+  const Index kn = compressed_->hull_component(p.index, Quantity::normal_velocity);
+  for (std::size_t k = 0; k < near_hull_.rows.size(); ++k)
+    entries.emplace_back(near_hull_.rows[k], near_hull_.cols[k], near_hull_.values(static_cast<Index>(k), kn));
+  std::vector<Index> components;
+  for (const Quantity q : which) components.push_back(compressed_->surface_component(p.index, q));
+  for (std::size_t k = 0; k < near_surface_.rows.size(); ++k) {
+    const Index r = near_surface_.rows[k];
+    Complex value = 0.0;
+    for (std::size_t u = 0; u < used.size(); ++u)
+      value += coefficient(r, used[u]) * near_surface_.values(static_cast<Index>(k), components[u]);
+    entries.emplace_back(nb + r, near_surface_.cols[k], value);
+  }
+  linalg::SparseMatrixXc s(n, n);
+  s.setFromTriplets(entries.begin(), entries.end());
+  if (linear_options_.preconditioner == Preconditioner::near_field_ilut)
+    return linalg::IncompleteLutPreconditioner(s, {.drop_tolerance = linear_options_.ilut_drop_tolerance,
+                                                   .fill_factor = linear_options_.ilut_fill_factor})
+        .linear_operator();
+  return linalg::SparseLuPreconditioner(s).linear_operator();
+}
+
+linalg::LinearOperator RankineSolver::block_jacobi(const Parity& p,
+                                                   const Eigen::Matrix<Complex, Eigen::Dynamic, 7>& coefficient,
+                                                   std::span<const int> used, std::span<const Quantity> which) const {
+  const auto nb = static_cast<Index>(n_hull_);
+  const auto n = static_cast<Index>(n_hull_ + n_fs_);
+  std::vector<std::vector<Index>> sets;
+  std::vector<MatrixXc> blocks(groups_.size());
+  for (const auto& g : groups_) sets.push_back(g.unknowns);
+  const auto n_groups = static_cast<std::ptrdiff_t>(groups_.size());
+#ifdef SEAKEEP_WITH_OPENMP
+#pragma omp parallel for schedule(dynamic, 1)
+#endif
+  for (std::ptrdiff_t k = 0; k < n_groups; ++k) {
+    const PreconditionerGroup& g = groups_[static_cast<std::size_t>(k)];
+    const auto size = static_cast<Index>(g.unknowns.size());
+    MatrixXc& block = blocks[static_cast<std::size_t>(k)];
+    block.setZero(size, size);
+    if (g.n_hull > 0)
+      block.topRows(g.n_hull) =
+          g.hull[static_cast<std::size_t>(compressed_->hull_component(p.index, Quantity::normal_velocity))].cast<Complex>();
+    for (std::size_t u = 0; u < used.size(); ++u) {
+      const Eigen::MatrixXd& kb = g.surface[static_cast<std::size_t>(compressed_->surface_component(p.index, which[u]))];
+      for (Index i = g.n_hull; i < size; ++i) {
+        const Index r = g.unknowns[static_cast<std::size_t>(i)] - nb;
+        block.row(i) += coefficient(r, used[u]) * kb.row(i - g.n_hull).cast<Complex>();
+      }
+    }
+  }
+  return linalg::BlockJacobi(n, std::move(sets), std::move(blocks)).linear_operator();
 }
 
 }  // namespace seakeep::frequency

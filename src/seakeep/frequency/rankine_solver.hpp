@@ -47,6 +47,10 @@
 #include <span>
 #include <vector>
 
+namespace seakeep::influence {
+enum class Quantity;
+}  // namespace seakeep::influence
+
 namespace seakeep::baseflow {
 class DoubleBodyFlow;
 enum class MTermMethod;
@@ -103,6 +107,19 @@ enum class LinearSolverKind {
   compressed,
 };
 
+/// The preconditioner of the compressed path's GMRES (chosen by measurement:
+/// docs/theory/fast-solvers.md).
+enum class Preconditioner {
+  /// Exact diagonal blocks of clusters of preconditioner_block panels.
+  block_jacobi,
+  /// Sparse LU (Eigen::SparseLU) of the system restricted to pairs of panels within
+  /// near_field_radius panel diameters: the local part of the free-surface operator (U^2 K2xx,
+  /// g K1z), whose spectrum grows as 1/h and defeats block Jacobi on fine grids.
+  near_field_lu,
+  /// The same near field, factored incompletely (Eigen::IncompleteLUT, Saad's ILUT).
+  near_field_ilut,
+};
+
 struct LinearSolverOptions {
   LinearSolverKind kind = LinearSolverKind::automatic;
   std::size_t automatic_limit = 6000;  ///< unknowns above which `automatic` compresses
@@ -112,7 +129,13 @@ struct LinearSolverOptions {
   double gmres_tolerance = 1e-8;       ///< relative residual of each right-hand side
   int gmres_restart = 80;
   int gmres_max_iterations = 600;
+  Preconditioner preconditioner = Preconditioner::near_field_ilut;
   std::size_t preconditioner_block = 256;  ///< unknowns per block-Jacobi block (a cluster of panels)
+  /// near_field_lu keeps the entries whose target lies within this many panel diameters of the
+  /// source panel's centroid.
+  double near_field_radius = 5.0;
+  double ilut_drop_tolerance = 1e-3;  ///< near_field_ilut: entries below this x the row norm dropped
+  int ilut_fill_factor = 5;           ///< near_field_ilut: fill per row over the row's entries
 };
 
 /// One parity's linear solve at one frequency.
@@ -325,6 +348,14 @@ class RankineSolver {
   [[nodiscard]] MatrixXc solve_system(const Parity& p, SurfaceCondition condition, double omega,
                                       const Eigen::VectorXd& nu, const MatrixXc& rhs, PhaseTimings& timings,
                                       LinearSolveReport& report) const;
+  void collect_near_field();
+  void collect_groups();
+  [[nodiscard]] std::function<void(const MatrixXc&, MatrixXc&)> near_field_preconditioner(
+      const Parity& p, const Eigen::Matrix<Complex, Eigen::Dynamic, 7>& coefficient, std::span<const int> used,
+      std::span<const influence::Quantity> which) const;
+  [[nodiscard]] std::function<void(const MatrixXc&, MatrixXc&)> block_jacobi(
+      const Parity& p, const Eigen::Matrix<Complex, Eigen::Dynamic, 7>& coefficient, std::span<const int> used,
+      std::span<const influence::Quantity> which) const;
   [[nodiscard]] MatrixXc solve_compressed(const Parity& p, const Eigen::Matrix<Complex, Eigen::Dynamic, 7>& coefficient,
                                           const MatrixXc& rhs, PhaseTimings& timings, LinearSolveReport& report) const;
   // phi and the fluid-side grad phi (x, y, z) on the hull rows for the columns of sigma.
@@ -372,6 +403,13 @@ class RankineSolver {
     std::vector<Eigen::MatrixXd> hull, surface;  // per component: n_hull x |G|, (|G| - n_hull) x |G|
   };
   std::vector<PreconditionerGroup> groups_;
+  // near_field_lu: the kept pairs (system row, unknown) and their raw entries, per component of
+  // compressed_ (hull rows: its hull components; free-surface rows: its surface components).
+  struct NearField {
+    std::vector<Eigen::Index> rows, cols;
+    Eigen::MatrixXd values;  // n_pairs x n_components
+  };
+  NearField near_hull_, near_surface_;
 };
 
 /// Radiation at the encounter frequencies of `grid` and the exciting forces of all its waves:

@@ -29,6 +29,23 @@ constexpr double negligible = 1e-13;
 // taken as zero in the block.
 constexpr int zero_row_tries = 3;
 
+// y += a x for column-major a (m x n) and a few columns r of x and y. Eigen's GEMM packs a, the
+// large operand, on every call, tripling the memory traffic of a product that is memory bound
+// (2 flops per stored double); here each column of a is read once and used for all r columns.
+template <class A, class X, class Y>
+void add_product(const A& a, const X& x, Y&& y) {
+  const Index m = a.rows(), n = a.cols(), r = x.cols();
+  for (Index j = 0; j < n; ++j) {
+    const double* aj = a.data() + j * a.outerStride();
+    for (Index c = 0; c < r; ++c) {
+      const double xjc = x(j, c);
+      if (xjc == 0.0) continue;
+      double* yc = y.data() + c * y.outerStride();
+      for (Index i = 0; i < m; ++i) yc[i] += aj[i] * xjc;
+    }
+  }
+}
+
 // The rows and columns of one block, evaluated at most once for all components.
 class CrossCache {
  public:
@@ -361,10 +378,11 @@ void HMatrix::apply(std::span<const MatrixXd* const> x, std::vector<MatrixXd>& y
         if (!xp[c]) continue;
         auto target = yp[c].middleRows(static_cast<Index>(begin), len);
         if (b.low_rank)
-          target.noalias() += b.u[c].middleRows(offset, len) * vx[i][c];
+          add_product(b.u[c].middleRows(offset, len), vx[i][c], target);
         else
-          target.noalias() += b.u[c].middleRows(offset, len) *
-                              xp[c]->middleRows(static_cast<Index>(b.col_begin), static_cast<Index>(b.col_end - b.col_begin));
+          add_product(b.u[c].middleRows(offset, len),
+                      xp[c]->middleRows(static_cast<Index>(b.col_begin), static_cast<Index>(b.col_end - b.col_begin)),
+                      target);
       }
     }
   }

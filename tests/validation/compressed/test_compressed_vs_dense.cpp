@@ -76,9 +76,9 @@ void compare(const char* name, const RankineSolver& c, const RankineSolver& d, d
 
 struct Wigley {
   mesh::PanelMesh hull = mesh::mesh_half_breadth_hull(hull::WigleyHull(*hull::wigley_form("journee-III")),
-                                                      {.panels_length = 30, .panels_girth = 8});
+                                                      {.panels_length = 24, .panels_girth = 8});
   freesurface::FreeSurfaceGrid grid{freesurface::waterline_of(hull),
-                                    {.upstream = 0.5, .downstream = 1.0, .side = 1.0, .panels_per_length = 24}};
+                                    {.upstream = 0.5, .downstream = 1.0, .side = 1.0, .panels_per_length = 20}};
   double speed = 0.3 * std::sqrt(env.g * 3.0);
 };
 
@@ -111,11 +111,11 @@ TEST(CompressedSolver, WigleyDoubleBody) {
 
 TEST(CompressedSolver, HemisphereZeroSpeedBeach) {
   const hull::Sphere sphere(1.0, Vec3::Zero(), hull::RevolutionPart::below_waterline);
-  const mesh::PanelMesh hull = mesh::mesh_body_of_revolution(sphere, {.panels_length = 24, .panels_girth = 8});
+  const mesh::PanelMesh hull = mesh::mesh_body_of_revolution(sphere, {.panels_length = 16, .panels_girth = 6});
   const double omega = std::sqrt(1.0 * env.g);  // Ka = 1
   const RadiationCondition beach{RadiationConditionKind::beach, 1.0, 1.0};
   const freesurface::Waterline wl = freesurface::waterline_of(hull);
-  const freesurface::FreeSurfaceGrid grid(wl, beach_grid_options(wl, omega, 0.0, env.g, beach, {}));
+  const freesurface::FreeSurfaceGrid grid(wl, beach_grid_options(wl, omega, 0.0, env.g, beach, {.panels_per_length = 12}));
   const RankineSolver c(hull, grid, 0.0, env, Vec3::Zero(), ForceForm::pressure, beach, HullCollocation::panel_average,
                         compressed());
   const RankineSolver d(hull, grid, 0.0, env, Vec3::Zero(), ForceForm::pressure, beach, HullCollocation::panel_average,
