@@ -245,6 +245,41 @@ TEST(Cli, RankineCaseWritesSolverOutputsAndHeaveExcitationTendsToRhoGAwp) {
     EXPECT_NE(vtp.find(array), std::string::npos) << array;
 }
 
+// The same case on the compressed path ([solver] linear = "compressed"): the files agree with the
+// dense run within issue 9's 1e-4 (each value against the largest of its column, since the cross
+// terms carry the absolute error of the large ones), and run.json records the method, the
+// memory and the GMRES iterations and residuals.
+TEST(Cli, RankineCompressedPathAgreesWithTheDenseRun) {
+  const fs::path dense = fs::path(SEAKEEP_CLI_SCRATCH) / "rankine_small_dense";
+  const fs::path compressed = fs::path(SEAKEEP_CLI_SCRATCH) / "rankine_compressed_small";
+  fs::remove_all(dense);
+  fs::remove_all(compressed);
+  const std::string cases = std::string(SEAKEEP_TEST_DATA_DIR) + "/cases/";
+  const Result d = run("run '" + cases + "rankine_small.toml' --output '" + dense.string() + "'");
+  ASSERT_EQ(d.status, 0) << d.output;
+  const Result c = run("run '" + cases + "rankine_compressed_small.toml' --output '" + compressed.string() + "'");
+  ASSERT_EQ(c.status, 0) << c.output;
+  EXPECT_NE(c.output.find("compressed, "), std::string::npos) << c.output;
+  // radiation.csv: added mass (7), damping (8); excitation.csv: re (7), im (8).
+  for (const char* file : {"radiation.csv", "excitation.csv"}) {
+    const auto a = numeric_rows(dense / file), b = numeric_rows(compressed / file);
+    ASSERT_EQ(a.size(), b.size()) << file;
+    ASSERT_FALSE(a.empty()) << file;
+    for (const std::size_t col : {std::size_t{7}, std::size_t{8}}) {
+      double scale = 0.0;
+      for (const auto& row : a) scale = std::max(scale, std::abs(row[col]));
+      for (std::size_t i = 0; i < a.size(); ++i)
+        EXPECT_NEAR(b[i][col], a[i][col], 1e-4 * scale) << file << " row " << i << " column " << col;
+    }
+  }
+  const std::string json = file_text(compressed / "run.json");
+  for (const char* key : {"\"linear_solver\"", "\"compressed\"", "\"influence_memory_mb\"", "\"gmres\"",
+                          "\"iterations\"", "\"residual\""})
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  EXPECT_NE(file_text(dense / "run.json").find("\"method\" : \"dense\""), std::string::npos)
+      << "the small case must stay on the dense path by default";
+}
+
 // A coarse zero-speed Rankine run (tests/data/cases/rankine_zero_speed.toml, seconds): the beach
 // is chosen and recorded, heave is physical at every frequency, and the beam-sea sway force is
 // there (zero speed, all headings).

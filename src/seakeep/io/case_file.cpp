@@ -351,6 +351,20 @@ Case parse_case(std::string_view text, const std::string& name, const std::files
       };
       c.motion_points.emplace_back(value(xyz[0]), value(xyz[1]), value(xyz[2]));
     }
+  SolverInput& sv = c.solver;
+  sv.linear = r.string("solver", "linear").value_or(sv.linear);
+  sv.auto_limit = r.integer("solver", "auto_limit").value_or(sv.auto_limit);
+  sv.compression_tolerance = r.number_or("solver", "compression_tolerance", sv.compression_tolerance);
+  sv.gmres_tolerance = r.number_or("solver", "gmres_tolerance", sv.gmres_tolerance);
+  sv.gmres_max_iterations = r.integer("solver", "gmres_max_iterations").value_or(sv.gmres_max_iterations);
+  sv.preconditioner = r.string("solver", "preconditioner").value_or(sv.preconditioner);
+  sv.near_field_radius = r.number_or("solver", "near_field_radius", sv.near_field_radius);
+  if (sv.compression_tolerance >= 1e-2)
+    r.fail(r.where("solver", "compression_tolerance"),
+           "solver.compression_tolerance must be below 1e-2, got " + format_double(sv.compression_tolerance));
+  if (sv.gmres_tolerance >= 1.0)
+    r.fail(r.where("solver", "gmres_tolerance"),
+           "solver.gmres_tolerance must be below 1, got " + format_double(sv.gmres_tolerance));
   c.strip.stations = r.integer("strip", "stations").value_or(c.strip.stations);
   c.strip.segments = r.integer("strip", "segments").value_or(c.strip.segments);
   c.strip.section_method = r.string("strip", "section_method").value_or(c.strip.section_method);

@@ -67,6 +67,18 @@ struct RunInput {
   std::vector<double> headings_deg;      ///< [deg]
 };
 
+/// [solver]: how the Rankine frequency-domain solver solves its linear systems
+/// (frequency::LinearSolverOptions; docs/running-large-sweeps.md).
+struct SolverInput {
+  std::string linear = "auto";          ///< auto, dense, compressed
+  int auto_limit = 6000;                ///< unknowns above which auto compresses
+  double compression_tolerance = 1e-6;  ///< [-]
+  double gmres_tolerance = 1e-8;        ///< [-]
+  int gmres_max_iterations = 600;
+  std::string preconditioner = "near-field-ilut";  ///< near-field-ilut, near-field-lu, block-jacobi
+  double near_field_radius = 5.0;       ///< [panel diameters]
+};
+
 struct StripInput {
   int stations = 20;
   int segments = 24;
@@ -109,6 +121,7 @@ struct Case {
   MassInput mass;
   FreeSurfaceInput free_surface;
   RunInput run;
+  SolverInput solver;
   StripInput strip;
   TimeDomainInput time_domain;
   std::vector<Eigen::Vector3d> motion_points;  ///< [motions] points [m], ship frame

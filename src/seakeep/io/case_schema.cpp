@@ -92,6 +92,23 @@ const std::vector<KeySpec>& keys() {
        "points [[x, y, z], ...] [m] whose vertical and lateral displacement and acceleration and motion "
        "relative to the incident wave get statistics (response pointK_...)"},
 
+      {"solver", "linear", K::string, B::any, "\"auto\"",
+       "linear solver of the Rankine frequency domain: dense (LAPACK LU, O(N^3)), compressed (hierarchical "
+       "matrices + preconditioned GMRES, about O(N log N) per iteration), or auto (dense up to auto_limit unknowns)",
+       {"auto", "dense", "compressed"}},
+      {"solver", "auto_limit", K::integer, B::at_least_one, "6000", "unknowns per parity above which auto compresses"},
+      {"solver", "compression_tolerance", K::number, B::positive, "1e-6",
+       "relative ACA error of each far-field block of the compressed path [-], below 1e-2"},
+      {"solver", "gmres_tolerance", K::number, B::positive, "1e-8", "relative GMRES residual of each right-hand side [-]"},
+      {"solver", "gmres_max_iterations", K::integer, B::at_least_one, "600",
+       "GMRES iterations before the frequency fails (reported with its residual)"},
+      {"solver", "preconditioner", K::string, B::any, "\"near-field-ilut\"",
+       "GMRES preconditioner: incomplete or exact sparse LU of the panel pairs within near_field_radius, or the "
+       "exact diagonal blocks of clusters of panels",
+       {"near-field-ilut", "near-field-lu", "block-jacobi"}},
+      {"solver", "near_field_radius", K::number, B::positive, "5.0",
+       "near field of the preconditioner [panel diameters]"},
+
       {"strip", "stations", K::integer, B::at_least_one, "20", "sections of the strip model (run.method = \"strip\")"},
       {"strip", "segments", K::integer, B::at_least_one, "24", "segments on each half section contour (close-fit)"},
       {"strip", "section_method", K::string, B::any, "\"close-fit\"", "2-D section solver",

@@ -65,7 +65,8 @@ std::string to_payload(const RankineUnitResult& u) {
   for (const auto& x : r.excitation)
     for (Eigen::Index i = 0; i < 6; ++i) w.add(x(i).real()).add(x(i).imag());
   w.add(r.timings.assembly).add(r.timings.factorization).add(r.timings.solves).add(r.timings.forces);
-  w.add(u.build_seconds).add(u.fs_panels).add(u.files.size());
+  for (const auto& l : r.linear_solves) w.add(static_cast<std::size_t>(l.iterations)).add(l.residual).add(l.preconditioner_seconds);
+  w.add(u.build_seconds).add(u.fs_panels).add(static_cast<std::size_t>(u.compressed)).add(u.influence_bytes).add(u.files.size());
   for (const auto& [name, text] : u.files) w.add_text(name).add_text(text);
   return w.str();
 }
@@ -87,8 +88,15 @@ RankineUnitResult from_payload(const std::string& payload) {
   f.timings.factorization = r.number();
   f.timings.solves = r.number();
   f.timings.forces = r.number();
+  for (auto& l : f.linear_solves) {
+    l.iterations = static_cast<int>(r.count());
+    l.residual = r.number();
+    l.preconditioner_seconds = r.number();
+  }
   u.build_seconds = r.number();
   u.fs_panels = r.count();
+  u.compressed = r.count() != 0;
+  u.influence_bytes = r.count();
   u.files.resize(r.count());
   for (auto& [name, text] : u.files) {
     name = r.text();

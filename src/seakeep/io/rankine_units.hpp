@@ -36,9 +36,11 @@ struct RankineUnit {
 /// What one unit gives: the solve's radiation, excitation and timings, the solver build time it
 /// caused, its free-surface panels, and (pattern) the files' names and texts.
 struct RankineUnitResult {
-  frequency::FrequencyResult result;
+  frequency::FrequencyResult result;  ///< with its linear_solves (GMRES iterations, residuals)
   double build_seconds = 0.0;
   std::size_t fs_panels = 0;
+  bool compressed = false;           ///< the solver took the compressed path
+  std::size_t influence_bytes = 0;   ///< memory of its influence blocks
   std::vector<std::pair<std::string, std::string>> files;
 };
 

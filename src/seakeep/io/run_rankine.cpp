@@ -133,7 +133,30 @@ struct SpeedSolution {
   frequency::PhaseTimings timings;  // summed over every solve of the speed
   double build_seconds = 0.0;
   std::size_t n_frequencies = 0;
+  // The linear solves: how many units took each path, the largest influence memory, and the
+  // GMRES figures of each unit (compressed path): omega, iterations and residual per parity.
+  std::size_t dense_units = 0, compressed_units = 0;
+  std::size_t max_influence_bytes = 0;
+  toml::array gmres;
 };
+
+frequency::LinearSolverOptions linear_solver_options(const SolverInput& in) {
+  using frequency::LinearSolverKind;
+  using frequency::Preconditioner;
+  frequency::LinearSolverOptions o;
+  o.kind = in.linear == "dense" ? LinearSolverKind::dense_lu
+           : in.linear == "compressed" ? LinearSolverKind::compressed
+                                       : LinearSolverKind::automatic;
+  o.automatic_limit = static_cast<std::size_t>(in.auto_limit);
+  o.compression_tolerance = in.compression_tolerance;
+  o.gmres_tolerance = in.gmres_tolerance;
+  o.gmres_max_iterations = in.gmres_max_iterations;
+  o.preconditioner = in.preconditioner == "near-field-lu"  ? Preconditioner::near_field_lu
+                     : in.preconditioner == "block-jacobi" ? Preconditioner::block_jacobi
+                                                           : Preconditioner::near_field_ilut;
+  o.near_field_radius = in.near_field_radius;
+  return o;
+}
 
 frequency::BaseFlowSamples samples_at(const RankineSetup& s, const freesurface::FreeSurfaceGrid& grid, double speed) {
   if (s.double_body != nullptr && speed > 0.0)
@@ -175,7 +198,8 @@ class SpeedSolvers {
  private:
   void build(const freesurface::FreeSurfaceGrid& grid) {
     solver_.emplace(s_.p.hull.mesh, grid, samples_at(s_, grid, sp_.speed), s_.c.environment, frequency::Vec3::Zero(),
-                    frequency::ForceForm::pressure, condition_.condition);
+                    frequency::ForceForm::pressure, condition_.condition, frequency::HullCollocation::centroid,
+                    linear_solver_options(s_.c.solver));
     build_seconds += solver_->build_seconds();
     min_fs_panels = min_fs_panels == 0 ? grid.n_panels() : std::min(min_fs_panels, grid.n_panels());
     max_fs_panels = std::max(max_fs_panels, grid.n_panels());
@@ -183,7 +207,9 @@ class SpeedSolvers {
       log_ << "seakeep: rankine: " << solver_->n_hull() << " hull + " << solver_->n_free_surface()
            << " free-surface panels = " << solver_->n_unknowns() << " unknowns per parity"
            << (condition_.beach() ? " at the first frequency (a grid per frequency, sized by its wavelengths)" : "")
-           << "; influence blocks built in " << solver_->build_seconds() << " s\n";
+           << "; influence blocks built in " << solver_->build_seconds() << " s ("
+           << (solver_->linear_solver() == frequency::LinearSolverKind::compressed ? "compressed, " : "dense, ")
+           << solver_->influence_bytes() / 1e6 << " MB)\n";
       logged_ = true;
     }
   }
@@ -322,6 +348,13 @@ double unit_cost(const RankineSetup& s, const RankineUnit& u, const SpeedConditi
   }
   const double n = static_cast<double>(s.p.hull.mesh.n_panels()) + n_fs;
   const double waves = 1.0 + 0.02 * static_cast<double>(std::max<std::size_t>(u.waves.size(), 1));
+  const frequency::LinearSolverOptions linear = linear_solver_options(s.c.solver);
+  const double limit = static_cast<double>(linear.automatic_limit);
+  if (linear.kind == frequency::LinearSolverKind::compressed ||
+      (linear.kind == frequency::LinearSolverKind::automatic && n > limit))
+    // The compressed path grows as about N^1.3 (bench/results/compressed_scaling.txt), taken
+    // equal to the dense one at the automatic limit.
+    return limit * limit * limit * std::pow(n / limit, 1.3) * waves;
   return n * n * (n * waves + (condition.beach() ? build_per_lu : 0.0));
 }
 
@@ -358,12 +391,34 @@ SpeedSolution assemble_speed(const RankineSetup& s, const RestoringAtSpeed& sp, 
   }
   for (const RankineUnitResult* u : patterns) add(out.timings, u->result.timings);
   for (const RankineUnitResult* u : units) {
+    (u->compressed ? out.compressed_units : out.dense_units) += 1;
+    out.max_influence_bytes = std::max(out.max_influence_bytes, u->influence_bytes);
+    if (u->compressed) {
+      const auto& l = u->result.linear_solves;
+      out.gmres.push_back(toml::table{
+          {"omega", u->result.omega},
+          {"iterations", toml::array{static_cast<int64_t>(l[0].iterations), static_cast<int64_t>(l[1].iterations)}},
+          {"residual", toml::array{l[0].residual, l[1].residual}}});
+    }
     out.build_seconds += u->build_seconds;
     out.min_fs_panels = out.min_fs_panels == 0 ? u->fs_panels : std::min(out.min_fs_panels, u->fs_panels);
     out.max_fs_panels = std::max(out.max_fs_panels, u->fs_panels);
   }
   out.condition = std::move(condition);
   return out;
+}
+
+// The linear solves of a speed for run.json: the path taken (per unit), the largest memory of
+// the influence blocks and, on the compressed path, GMRES iterations and residuals per unit
+// and parity (y-even, y-odd).
+toml::table linear_solver_report(const SpeedSolution& s) {
+  const char* method = s.compressed_units == 0 ? "dense" : s.dense_units == 0 ? "compressed" : "mixed";
+  toml::table t{{"method", method},
+                {"dense_units", static_cast<int64_t>(s.dense_units)},
+                {"compressed_units", static_cast<int64_t>(s.compressed_units)},
+                {"influence_memory_mb", static_cast<double>(s.max_influence_bytes) / 1e6}};
+  if (!s.gmres.empty()) t.insert("gmres", s.gmres);
+  return t;
 }
 
 toml::table speed_report(const RestoringAtSpeed& sp, const SpeedSolution& s) {
@@ -377,6 +432,7 @@ toml::table speed_report(const RestoringAtSpeed& sp, const SpeedSolution& s) {
                      {"radiation_condition", condition},
                      {"free_surface_panels", toml::array{static_cast<int64_t>(s.min_fs_panels), static_cast<int64_t>(s.max_fs_panels)}},
                      {"encounter_frequencies", static_cast<int64_t>(s.n_frequencies)},
+                     {"linear_solver", linear_solver_report(s)},
                      {"timings_s", toml::table{{"influence_build", s.build_seconds},
                                                {"assembly", s.timings.assembly},
                                                {"factorization", s.timings.factorization},
@@ -535,6 +591,8 @@ SolverStage run_rankine(const Case& c, const PreparedHull& p, const std::vector<
         }
         r.build_seconds = solvers->build_seconds - built;
         r.fs_panels = solvers->grid().n_panels();
+        r.compressed = solvers->at(u.omega).linear_solver() == frequency::LinearSolverKind::compressed;
+        r.influence_bytes = solvers->at(u.omega).influence_bytes();
         return to_payload(r);
       },
       {dir / "checkpoint", case_fingerprint(c, p), options.resume, &group}, unit_log);
