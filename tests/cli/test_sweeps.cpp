@@ -134,8 +134,8 @@ TEST(Sweep, TwoMpiProcessesWriteTheSameFilesAsOne) {
   const fs::path out = scratch("sweep_mpi2");
   std::string launcher = mpiexec + " -n 2 --oversubscribe";
   if (::geteuid() == 0) launcher += " --allow-run-as-root";
-  // Sanitizer builds: LeakSanitizer reports OpenMPI's own allocations at exit (libmpi, PMIx,
-  // hwloc, libevent); tests/cli/lsan_mpi.supp suppresses those libraries only.
+  // Sanitizer builds: LeakSanitizer reports OpenMPI's own allocations at exit (libmpi, ORTE,
+  // OPAL, libevent); tests/cli/lsan_mpi.supp suppresses those libraries only.
   launcher += " -x LSAN_OPTIONS=fast_unwind_on_malloc=0:suppressions=" + quoted(SEAKEEP_MPI_LSAN_SUPPRESSIONS);
   // Not --threads 1: under mpirun each process takes one thread by itself.
   const Result r = shell(launcher + " " + std::string(SEAKEEP_EXE) + " run " + quoted(sweep_case) + " --output " + quoted(out));
