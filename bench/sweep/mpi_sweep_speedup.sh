@@ -74,6 +74,6 @@ echo "# seakeep MPI sweep speed-up: $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) c
 echo "# (issue 9 asks >= 1.8 for a 20-frequency sweep; the load is that of the whole machine, shared)"
 write_case zero 0.0 10
 measure zero "Wigley III 30 x 6 hull panels, zero speed (beach: a grid per frequency), panels_per_length 10, 20 wavelengths lambda/L 0.5-3.5, head seas"
-write_case shifted 0.4 28
-measure shifted "Wigley III 30 x 6, Fr 0.4 (shifted collocation: one grid, its influence blocks built once per process), panels_per_length 28, same wavelengths"
+write_case shifted 0.4 20
+measure shifted "Wigley III 30 x 6, Fr 0.4 (shifted collocation: one grid, its influence blocks built once per process), panels_per_length 20, same wavelengths"
 exit $status
