@@ -10,7 +10,7 @@
 /// with --dense, the dense LU path on the same mesh (its time and the agreement).
 ///
 /// Usage: compressed_solver_scaling_sweeps [--fs-ppl 40] [--hull 40x10] [--dense] [--tolerance 1e-6]
-///          [--preconditioner ilut|near-field|block-jacobi] [--radius 5] [--ilut 1e-3,5] [--leaf 64] [--eta 2]
+///          [--preconditioner ilut|near-field|block-jacobi] [--radius 5] [--ilut 1e-3,5] [--leaf 64] [--eta 2] [--restart 300]
 /// Run each size in its own process so the peak memory is its own (bench/results/compressed_scaling.txt).
 
 #include "seakeep/frequency/compressed_influence.hpp"
@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
   double fs_ppl = 40.0, tolerance = 1e-6, radius = 5.0, drop = 1e-3;
   int fill = 5;
   std::size_t leaf = 64;
+  int restart = frequency::LinearSolverOptions{}.gmres_restart;
   double eta = 2.0;
   std::string preconditioner = "ilut";
   int hull_length = 40, hull_girth = 10;
@@ -65,6 +66,7 @@ int main(int argc, char** argv) {
     else if (a == "--tolerance" && i + 1 < argc) tolerance = std::stod(argv[++i]);
     else if (a == "--radius" && i + 1 < argc) radius = std::stod(argv[++i]);
     else if (a == "--leaf" && i + 1 < argc) leaf = std::stoul(argv[++i]);
+    else if (a == "--restart" && i + 1 < argc) restart = std::stoi(argv[++i]);
     else if (a == "--eta" && i + 1 < argc) eta = std::stod(argv[++i]);
     else if (a == "--ilut" && i + 1 < argc) std::sscanf(argv[++i], "%lg,%d", &drop, &fill);
     else if (a == "--preconditioner" && i + 1 < argc) preconditioner = argv[++i];
@@ -90,6 +92,7 @@ int main(int argc, char** argv) {
                                          .compression_tolerance = tolerance,
                                          .eta = eta,
                                          .leaf_size = leaf,
+                                         .gmres_restart = restart,
                                          .preconditioner = preconditioner == "block-jacobi" ? frequency::Preconditioner::block_jacobi
                                                            : preconditioner == "ilut" ? frequency::Preconditioner::near_field_ilut
                                                                                       : frequency::Preconditioner::near_field_lu,

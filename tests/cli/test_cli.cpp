@@ -6,6 +6,8 @@
 // line), never a crash: sanitizer builds make a memory error or undefined behaviour exit with 86
 // or 87, which fails the test. The shipped examples must run and write every output.
 
+#include "cli_process.hpp"
+
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -27,23 +29,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;  // exit status, or -1 if killed by a signal
-  std::string output;
-};
+using seakeep::cli_testing::Result;
 
-Result run(const std::string& args) {
-  const std::string command = std::string(SEAKEEP_EXE) + " " + args + " 2>&1";
-  Result r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
+Result run(const std::string& args) { return seakeep::cli_testing::shell(std::string(SEAKEEP_EXE) + " " + args); }
 
 /// The data rows of a seakeep CSV whose cells are all numbers (comments and the header left out).
 std::vector<std::vector<double>> numeric_rows(const fs::path& file) {

@@ -6,6 +6,8 @@
 // deleting some, and after a real SIGKILL), and a failed unit is reported while the others'
 // results are kept. Case: tests/data/cases/rankine_sweep_small.toml (18 units, seconds).
 
+#include "cli_process.hpp"
+
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -30,22 +32,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;  // exit status, or -1 if killed by a signal
-  std::string output;
-};
-
-Result shell(const std::string& command) {
-  Result r;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
+using seakeep::cli_testing::Result;
+using seakeep::cli_testing::shell;
 
 std::string quoted(const fs::path& p) {
   std::string q(1, '\'');  // (not "'" + s: GCC 12's -Wrestrict false positive)

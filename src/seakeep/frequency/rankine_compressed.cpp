@@ -37,7 +37,10 @@ constexpr std::array<Quantity, 7> surface_blocks{Quantity::velocity_z, Quantity:
 }  // namespace
 
 std::size_t RankineSolver::influence_bytes() const {
-  if (compressed_) return compressed_->bytes();
+  // The compressed blocks and the preconditioner's stored near-field entries.
+  if (compressed_)
+    return compressed_->bytes() + 8 * static_cast<std::size_t>(near_hull_.values.size() + near_surface_.values.size()) +
+           16 * (near_hull_.rows.size() + near_surface_.rows.size());
   std::size_t doubles = 0;
   for (const Parity& p : parity_) {
     doubles += static_cast<std::size_t>(p.hull_kn.size() + p.hull_k0.size());

@@ -127,7 +127,7 @@ struct LinearSolverOptions {
   double eta = 2.0;                    ///< admissibility min(diam) <= eta dist
   std::size_t leaf_size = 64;          ///< panels (points) per cluster-tree leaf
   double gmres_tolerance = 1e-8;       ///< relative residual of each right-hand side
-  int gmres_restart = 80;
+  int gmres_restart = 300;  ///< Krylov vectors kept before a restart (memory: restart x N x right-hand sides)
   int gmres_max_iterations = 600;
   Preconditioner preconditioner = Preconditioner::near_field_ilut;
   std::size_t preconditioner_block = 256;  ///< unknowns per block-Jacobi block (a cluster of panels)
@@ -317,7 +317,8 @@ class RankineSolver {
   [[nodiscard]] LinearSolverKind linear_solver() const {
     return compressed_ ? LinearSolverKind::compressed : LinearSolverKind::dense_lu;
   }
-  /// Memory of the stored influence blocks [bytes], dense or compressed.
+  /// Memory of the stored influence blocks [bytes], dense or compressed (with the
+  /// preconditioner's near-field entries).
   [[nodiscard]] std::size_t influence_bytes() const;
   /// The compressed blocks (nullptr on the dense path).
   [[nodiscard]] const CompressedInfluence* compressed_influence() const { return compressed_.get(); }
