@@ -5,6 +5,7 @@
 // right-hand sides, restarts, reported non-convergence, zero columns and exact initial guesses,
 // and the input checks.
 
+#include "random_block.hpp"
 #include "seakeep/linalg/gmres.hpp"
 #include "seakeep/linalg/operators.hpp"
 
@@ -42,14 +43,7 @@ MatrixXc well_conditioned(int n, unsigned seed) {
   return a;
 }
 
-MatrixXc random_block(int n, int r, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  MatrixXc b(n, r);
-  for (int j = 0; j < r; ++j)
-    for (int i = 0; i < n; ++i) b(i, j) = Complex(u(rng), u(rng));
-  return b;
-}
+using seakeep::linalg::testing::random_block;
 
 double column_relative_error(const MatrixXc& x, const MatrixXc& ref, int c) {
   return (x.col(c) - ref.col(c)).norm() / ref.col(c).norm();

@@ -5,6 +5,7 @@
 // plain GMRES needs many steps: sparse LU of the matrix itself, ILUT and 50-index block Jacobi,
 // each against the unpreconditioned iteration count; and the preconditioners' input checks.
 
+#include "random_block.hpp"
 #include "seakeep/linalg/gmres.hpp"
 #include "seakeep/linalg/operators.hpp"
 #include "seakeep/linalg/preconditioners.hpp"
@@ -61,14 +62,7 @@ SparseMatrixXc convection_diffusion_helmholtz() {
   return a;
 }
 
-MatrixXc random_block(Index rows, int r, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  MatrixXc b(rows, r);
-  for (int j = 0; j < r; ++j)
-    for (Index i = 0; i < rows; ++i) b(i, j) = Complex(u(rng), u(rng));
-  return b;
-}
+using seakeep::linalg::testing::random_block;
 
 struct Solve {
   GmresReport report;
