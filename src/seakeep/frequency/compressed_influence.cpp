@@ -60,8 +60,6 @@ void entries(const influence::ParityBlockEntries& e, std::span<const Index> rows
   e(rows, cols, out);
 }
 
-std::vector<hmatrix::Box> boxes_of(const influence::TargetSet& t) { return t.boxes; }
-
 }  // namespace
 
 CompressedInfluence::CompressedInfluence(const mesh::PanelMesh& hull, const mesh::PanelMesh& surface,
@@ -74,10 +72,10 @@ CompressedInfluence::CompressedInfluence(const mesh::PanelMesh& hull, const mesh
                     influence::PlaneSide::positive),
       surface_entries_(influence::point_targets(surface_points), std::array<const mesh::PanelMesh*, 2>{&hull, &surface},
                        surface_quantities(gradient, lateral), influence::PlaneSide::negative),
-      hull_(hmatrix::ClusterTree(boxes_of(hull_entries_.targets()), leaf_size),
+      hull_(hmatrix::ClusterTree(hull_entries_.targets().boxes, leaf_size),
             hmatrix::ClusterTree(hull_entries_.column_boxes(), leaf_size), hull_entries_.n_components(),
             entries_of(hull_entries_), options),
-      surface_(hmatrix::ClusterTree(boxes_of(surface_entries_.targets()), leaf_size),
+      surface_(hmatrix::ClusterTree(surface_entries_.targets().boxes, leaf_size),
                hmatrix::ClusterTree(surface_entries_.column_boxes(), leaf_size), surface_entries_.n_components(),
                entries_of(surface_entries_), options) {}
 
