@@ -12,6 +12,7 @@
 // Counters: pairs_per_s = N^2 target-panel pairs per second of assembly; lu_ratio = assembly time
 // over the time of one PartialPivLU of a random N x N matrix on the same number of threads.
 
+#include "../threads.hpp"
 #include "seakeep/influence/influence_blocks.hpp"
 #include "seakeep/mesh/panel_mesh.hpp"
 
@@ -26,10 +27,6 @@
 #include <numbers>
 #include <utility>
 #include <vector>
-
-#ifdef SEAKEEP_WITH_OPENMP
-#include <omp.h>
-#endif
 
 namespace {
 
@@ -63,20 +60,12 @@ std::pair<int, int> sphere_shape(int n) {
   }
 }
 
-void set_threads(int threads) {
-#ifdef SEAKEEP_WITH_OPENMP
-  omp_set_num_threads(threads);
-#else
-  (void)threads;
-#endif
-}
-
 // Seconds for one PartialPivLU of a random N x N matrix on `threads` threads (best of 2; cached).
 double lu_seconds(int n, int threads) {
   static std::map<std::pair<int, int>, double> cache;
   const auto key = std::make_pair(n, threads);
   if (auto it = cache.find(key); it != cache.end()) return it->second;
-  set_threads(threads);
+  seakeep::bench::set_threads(threads);
   const Eigen::MatrixXd a = Eigen::MatrixXd::Random(n, n) + n * Eigen::MatrixXd::Identity(n, n);
   double best = 1e300;
   for (int rep = 0; rep < 2; ++rep) {
@@ -97,7 +86,7 @@ void assemble(benchmark::State& state, bool gradient) {
   const std::vector<Vec3> x = seakeep::influence::panel_centroids(m);
   seakeep::influence::AssemblyOptions opt;
   opt.blocks = {true, true, gradient, false};
-  set_threads(threads);
+  seakeep::bench::set_threads(threads);
   double seconds = 0.0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -119,7 +108,7 @@ void BM_K0K1K2(benchmark::State& state) { assemble(state, true); }
 
 void BM_PartialPivLU(benchmark::State& state) {
   const auto n = static_cast<Eigen::Index>(state.range(0));
-  set_threads(static_cast<int>(state.range(1)));
+  seakeep::bench::set_threads(static_cast<int>(state.range(1)));
   const Eigen::MatrixXd a = Eigen::MatrixXd::Random(n, n) + n * Eigen::MatrixXd::Identity(n, n);
   for (auto _ : state) {
     Eigen::PartialPivLU<Eigen::MatrixXd> lu(a);

@@ -16,6 +16,7 @@
 // (best of 2); lu_ratio = GMRES solve time over lu_s; lu_solve_ratio = GMRES time over lu_s plus
 // the LU triangular solves for the same right-hand sides.
 
+#include "../threads.hpp"
 #include "seakeep/linalg/gmres.hpp"
 #include "seakeep/linalg/operators.hpp"
 
@@ -30,10 +31,6 @@
 #include <map>
 #include <random>
 #include <utility>
-
-#ifdef SEAKEEP_WITH_OPENMP
-#include <omp.h>
-#endif
 
 namespace {
 
@@ -63,14 +60,6 @@ MatrixXc right_hand_sides(Eigen::Index n, Eigen::Index r) {
   return b;
 }
 
-void set_threads(int threads) {
-#ifdef SEAKEEP_WITH_OPENMP
-  omp_set_num_threads(threads);
-#else
-  (void)threads;
-#endif
-}
-
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -98,7 +87,7 @@ std::pair<double, double> lu_seconds(Eigen::Index n, Eigen::Index r) {
 void BM_Gmres(benchmark::State& state) {
   const Eigen::Index n = state.range(0);
   const Eigen::Index r = state.range(1);
-  set_threads(static_cast<int>(state.range(2)));
+  seakeep::bench::set_threads(static_cast<int>(state.range(2)));
   const auto op = seakeep::linalg::dense_operator(well_conditioned(n));
   const MatrixXc b = right_hand_sides(n, r);
   seakeep::linalg::GmresOptions options;
