@@ -5,7 +5,7 @@
 /// surge added mass and damping against Hulme's multipole solution (analytic/floating_hemisphere),
 /// and their sensitivity to the hull mesh, the free-surface spacing, the undamped margin and the
 /// beach width and strength. Prints the tables of docs/validation.md ("Zero speed").
-///   hemisphere_zero_speed_convergence [study]   study: default | hull | spacing | beach | all
+///   hemisphere_zero_speed_convergence [study]   study: default | hull | spacing | beach | all | high | finer | ...
 
 #include "seakeep/analytic/floating_hemisphere.hpp"
 #include "seakeep/freesurface/free_surface_grid.hpp"
@@ -124,6 +124,15 @@ int main(int argc, char** argv) {
       s.hull_girth = ng;
       s.grid.panels_per_length = ppl;
       run(s, {2.5, 3.0}, "short waves");
+    }
+  }
+  if (study == "finer") {  // the short-wave end, refined further (compressed solver above 6000 unknowns)
+    for (const auto& [nl, ng, ppl] : {std::tuple{64, 20, 40.0}, std::tuple{96, 28, 60.0}}) {
+      Setting s = base;
+      s.hull_length = nl;
+      s.hull_girth = ng;
+      s.grid.panels_per_length = ppl;
+      run(s, {2.5, 3.0}, "short waves, finer");
     }
   }
   if (study == "matched") {  // the grid's first line on the hull's waterline polygon (no gaps)
