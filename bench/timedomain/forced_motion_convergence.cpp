@@ -7,8 +7,11 @@
 // row per (panels per length, steps per period, beach), with N and timings.
 // Run: build/release/bench/forced_motion_convergence [omega',...] [ppl,...] [steps/period,...]
 //      [periods] [beach width,...] [beach strength,...] [extent: upstream,downstream,side] [rk4|heun]
+//      [neumann-kelvin|double-body] (both solvers in that linearization; m_j by the surface fit)
 
 #include "../frequency/arguments.hpp"
+#include "seakeep/baseflow/double_body_flow.hpp"
+#include "seakeep/baseflow/m_terms.hpp"
 #include "seakeep/frequency/rankine_solver.hpp"
 #include "seakeep/hull/wigley.hpp"
 #include "seakeep/hydrostatics/hydrostatics.hpp"
@@ -34,6 +37,7 @@ int main(int argc, char** argv) {
   const std::vector<double> strengths = parse_list(argc > 6 ? argv[6] : "1");
   const std::vector<double> extent = parse_list(argc > 7 ? argv[7] : "0.8,1.6,1.4");
   const auto scheme = argc > 8 && std::string(argv[8]) == "heun" ? timedomain::Scheme::heun : timedomain::Scheme::rk4;
+  const bool double_body = argc > 9 && std::string(argv[9]) == "double-body";
   const Environment env;
   const mesh::PanelMesh hull = mesh::mesh_half_breadth_hull(hull::WigleyHull(*hull::wigley_form("journee-III")),
                                                             {.panels_length = 50, .panels_girth = 10});
@@ -43,17 +47,24 @@ int main(int argc, char** argv) {
   const double speed = 0.3 * std::sqrt(env.g * length);
   const double rv = env.rho * hs.volume;
   const double tn = std::sqrt(length / env.g);
-  std::printf("Journee III, Fr 0.3, U = %.4f m/s, hull %zu panels (half)\n", speed, hull.n_panels());
+  std::printf("Journee III, Fr 0.3, U = %.4f m/s, hull %zu panels (half), %s\n", speed, hull.n_panels(),
+              double_body ? "double body" : "Neumann-Kelvin");
+  const baseflow::DoubleBodyFlow flow(hull, speed);
   for (const double ppl : ppls) {
     // Frequency-domain reference: NK, grid Seconda at the same density.
     const freesurface::FreeSurfaceGrid fd_grid(wl, {.upstream = 0.4, .downstream = 0.8, .side = 1.6, .panels_per_length = ppl});
-    const frequency::RankineSolver fd(hull, fd_grid, speed, env);
+    const frequency::RankineSolver fd =
+        double_body ? frequency::RankineSolver(hull, fd_grid,
+                                               frequency::double_body_samples(flow, fd_grid, speed, baseflow::MTermMethod::surface_fit),
+                                               env)
+                    : frequency::RankineSolver(hull, fd_grid, speed, env);
     const freesurface::FreeSurfaceGrid grid(wl, {.upstream = extent[0], .downstream = extent[1], .side = extent[2],
                                                  .panels_per_length = ppl, .collocation_shift = 0.0});
     for (const double width : widths)
       for (const double strength : strengths) {
         const timedomain::TimeDomainSolver td(hull, grid, influence::YReflection::even, env, Eigen::Vector3d::Zero(),
-                                              {.beach = {.width = width, .strength = strength}});
+                                              {.beach = {.width = width, .strength = strength},
+                                               .double_body = double_body ? &flow : nullptr});
         std::printf("ppl %g: FD N = %zu, TD N = %zu (build %.1f s, LU %.1f s, P %.1f s), beach %.2f L x %.2f\n", ppl,
                     fd.n_unknowns(), td.n_unknowns(), td.build_seconds(), td.factor_seconds(), td.precompute_seconds(),
                     width, strength);

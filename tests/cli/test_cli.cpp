@@ -349,15 +349,17 @@ TEST(Cli, TimeDomainCaseWritesRadiationResistanceAndForces) {
   EXPECT_EQ(json.find("not solved yet"), std::string::npos);
 }
 
-// The time domain is Neumann-Kelvin only: a double-body time-domain case stops before any work,
-// naming the key; so does zero speed.
-TEST(Cli, TimeDomainRejectsTheDoubleBodyLinearizationAndZeroSpeed) {
+// A time-domain case the solver cannot run stops before any work, naming the key: the double body
+// with the sheet's derivatives, zero speed, an unknown scheme, too few periods.
+TEST(Cli, TimeDomainRejectsZeroSpeedAndKeysItCannotRun) {
   const fs::path dir = fs::path(SEAKEEP_CLI_SCRATCH) / "time_domain_bad";
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string hull = "[hull]\nkind = \"wigley\"\n[hull.mesh]\npanels_length = 10\npanels_girth = 3\n";
   const std::vector<std::pair<std::string, std::string>> cases{
-      {"[run]\nmethod = \"time-domain\"\nlinearization = \"double-body\"\nfroude = [0.3]\n", "run.linearization"},
+      {"[run]\nmethod = \"time-domain\"\nlinearization = \"double-body\"\nfroude = [0.3]\n[time_domain]\n"
+       "derivatives = \"panel\"\n",
+       "time_domain.derivatives"},
       {"[run]\nmethod = \"time-domain\"\nlinearization = \"neumann-kelvin\"\nfroude = [0.0, 0.3]\n", "run.froude"},
       {"[run]\nmethod = \"time-domain\"\nlinearization = \"neumann-kelvin\"\nspeed = [0.0]\n", "run.speed"},
       {"[run]\nmethod = \"time-domain\"\nfroude = [0.3]\n[time_domain]\nscheme = \"euler\"\n", "time_domain.scheme"},
@@ -372,6 +374,34 @@ TEST(Cli, TimeDomainRejectsTheDoubleBodyLinearizationAndZeroSpeed) {
     EXPECT_NE(r.output.find(cases[k].second), std::string::npos) << "expected " << cases[k].second << " in " << r.output;
     EXPECT_FALSE(fs::exists(dir / "out" / "run.json")) << "stopped before any work";
   }
+}
+
+// The double-body linearization in the time domain: the forced motions about the double-body flow
+// (one frequency, a short resistance run, seconds), recorded as such in run.json and the notes.
+TEST(Cli, TimeDomainDoubleBodyCaseWritesItsRadiation) {
+  const fs::path dir = fs::path(SEAKEEP_CLI_SCRATCH) / "time_domain_double_body";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path file = dir / "case.toml";
+  std::ofstream(file) << "[hull]\nkind = \"wigley\"\nform = \"journee-III\"\n[hull.mesh]\npanels_length = 20\n"
+                         "panels_girth = 5\n[free_surface]\npanels_per_length = 8\n[run]\nmethod = \"time-domain\"\n"
+                         "linearization = \"double-body\"\nfroude = [0.3]\nomega_nd = [3.0]\n[time_domain]\n"
+                         "periods = 8\nresistance_duration = 2.0\n";
+  const Result r = run("run '" + file.string() + "' --output '" + (dir / "out").string() + "'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  int rows = 0;
+  for (const auto& v : numeric_rows(dir / "out" / "radiation.csv")) {
+    ++rows;
+    EXPECT_TRUE(std::isfinite(v[7]) && std::isfinite(v[8]));
+    if (v[5] == 3.0 && v[6] == 3.0) {
+      EXPECT_GT(v[7], 0.0) << "A33";
+      EXPECT_GT(v[8], 0.0) << "B33";
+    }
+  }
+  EXPECT_EQ(rows, 36);
+  const std::string json = file_text(dir / "out" / "run.json");
+  for (const char* key : {"\"linearization\" : \"double-body\"", "even_double_body_solver", "Neumann-Kelvin steady problem"})
+    EXPECT_NE(json.find(key), std::string::npos) << key;
 }
 
 TEST(Cli, HelpListsEveryCaseTable) {

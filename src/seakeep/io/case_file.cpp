@@ -233,12 +233,12 @@ void read_time_domain(const CaseReader& r, Case& c) {
   if (c.run.method != "time-domain") return;
 
   RunInput& run = c.run;
-  const bool linearization_given = r.find("run", "linearization") != nullptr;
-  if (linearization_given && run.linearization == "double-body")
-    r.fail(r.where("run", "linearization"),
-           "run.linearization = \"double-body\" is not available with run.method = \"time-domain\" (the time-domain "
-           "solver is Neumann-Kelvin only): use run.linearization = \"neumann-kelvin\", or run.method = \"rankine\"");
-  run.linearization = "neumann-kelvin";
+  // The time domain's default is the thesis's Neumann-Kelvin; "double-body" when asked for.
+  if (r.find("run", "linearization") == nullptr) run.linearization = "neumann-kelvin";
+  if (run.linearization == "double-body" && c.time_domain.derivatives != "finite-difference")
+    r.fail(r.where("time_domain", "derivatives"),
+           "run.linearization = \"double-body\" with run.method = \"time-domain\" needs time_domain.derivatives = "
+           "\"finite-difference\", got \"" + c.time_domain.derivatives + "\"");
   const bool by_speed = !run.speed.empty();
   const std::string key = by_speed ? "speed" : "froude";
   for (const double v : by_speed ? run.speed : run.froude)

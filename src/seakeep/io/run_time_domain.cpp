@@ -7,6 +7,7 @@
 #include "seakeep/core/error.hpp"
 #include "seakeep/core/text.hpp"
 #include "seakeep/freesurface/free_surface_grid.hpp"
+#include "seakeep/io/base_flow_outputs.hpp"
 #include "seakeep/io/output_file.hpp"
 #include "seakeep/io/solution_tables.hpp"
 #include "seakeep/io/time_domain_snapshots.hpp"
@@ -20,6 +21,7 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 namespace seakeep::io {
@@ -155,9 +157,14 @@ td::History run_logged(const Setup& s, const td::TimeDomainSolver& solver, std::
   return h;
 }
 
+// `double_body`: the base flow of the double-body linearization (nullptr: Neumann-Kelvin).
 td::TimeDomainSolver build_solver(const Setup& s, influence::YReflection parity, const std::string& name,
-                                  toml::table& report, std::ostream& log) {
-  td::TimeDomainSolver solver(s.p.hull.mesh, s.grid, parity, s.c.environment, td::Vec3::Zero(), s.solver);
+                                  toml::table& report, std::ostream& log,
+                                  const baseflow::DoubleBodyFlow* double_body = nullptr) {
+  td::SolverOptions options = s.solver;
+  options.double_body = double_body;
+  options.m_terms = m_term_method(s.c.run.m_terms);
+  td::TimeDomainSolver solver(s.p.hull.mesh, s.grid, parity, s.c.environment, td::Vec3::Zero(), options);
   log << "seakeep: time domain: " << name << " solver: " << solver.n_hull() << " hull + " << solver.n_free_surface()
       << " free-surface panels; blocks " << solver.build_seconds() << " s, factorization " << solver.factor_seconds()
       << " s, precompute " << solver.precompute_seconds() << " s\n";
@@ -225,14 +232,25 @@ SpeedResult solve_speed(const Setup& s, const RestoringAtSpeed& sp, std::ostream
   log << "seakeep: time domain: Fr " << sp.froude << " (U = " << sp.speed << " m/s)\n";
   SpeedResult out;
   out.report = toml::table{{"froude", sp.froude}, {"speed", sp.speed}};
+  // Double body: the forced motions about the double-body flow; the wave resistance stays the
+  // Neumann-Kelvin steady problem (the double-body steady forcing is not implemented).
+  const std::optional<baseflow::DoubleBodyFlow> flow =
+      s.c.run.linearization == "double-body" ? std::optional<baseflow::DoubleBodyFlow>(std::in_place, s.p.hull.mesh, sp.speed)
+                                             : std::nullopt;
+  const baseflow::DoubleBodyFlow* db = flow ? &*flow : nullptr;
   const td::TimeDomainSolver even = build_solver(s, influence::YReflection::even, "even", out.report, log);
   if (!s.omegas.empty()) {
     out.radiation.speed = sp.speed;
     out.radiation.omega = s.omegas;
     out.radiation.added_mass.assign(s.omegas.size(), results::Matrix6::Zero());
     out.radiation.damping.assign(s.omegas.size(), results::Matrix6::Zero());
-    forced_run(s, even, even_modes, "surge_heave_pitch", sp, out, log);
-    const td::TimeDomainSolver odd = build_solver(s, influence::YReflection::odd, "odd", out.report, log);
+    if (db != nullptr) {
+      const td::TimeDomainSolver even_db = build_solver(s, influence::YReflection::even, "even_double_body", out.report, log, db);
+      forced_run(s, even_db, even_modes, "surge_heave_pitch", sp, out, log);
+    } else {
+      forced_run(s, even, even_modes, "surge_heave_pitch", sp, out, log);
+    }
+    const td::TimeDomainSolver odd = build_solver(s, influence::YReflection::odd, "odd", out.report, log, db);
     forced_run(s, odd, odd_modes, "sway_roll_yaw", sp, out, log);
     results::validate(out.radiation);
   }
@@ -245,7 +263,9 @@ SpeedResult solve_speed(const Setup& s, const RestoringAtSpeed& sp, std::ostream
 std::vector<std::string> time_domain_notes(const Setup& s) {
   const Case& c = s.c;
   std::ostringstream method;
-  method << "Rankine panel method in the time domain (Neumann-Kelvin, " << c.time_domain.scheme << ", "
+  method << "Rankine panel method in the time domain (" << c.run.linearization
+         << (c.run.linearization == "double-body" ? " base flow, m_j by " + c.run.m_terms : std::string()) << ", "
+         << c.time_domain.scheme << ", "
          << c.time_domain.derivatives << " derivatives): constant sources on the " << s.p.hull.mesh.n_panels()
          << " port-half hull panels and the " << s.grid.n_panels()
          << " port-half free-surface panels (collocation at the centroids, no shift; free_surface.collocation_shift is "
@@ -258,6 +278,9 @@ std::vector<std::string> time_domain_notes(const Setup& s) {
                     "periods of each frequency; forces.csv: the force histories");
   else
     notes.emplace_back("no run.omega / omega_nd: no forced motions, only the wave resistance");
+  if (c.run.linearization == "double-body")
+    notes.emplace_back("double body: the forced motions (radiation.csv) are linearized about the double-body flow; the "
+                       "wave resistance (resistance.csv) is the Neumann-Kelvin steady problem");
   notes.push_back("resistance.csv: R_w = -F_1 from the " + c.time_domain.start +
                   " start; run.json time_domain.speeds[].resistance_fit: the late-time limit of the fit "
                   "R_w(t) = R_inf + (a sin(omega_c t) + b cos(omega_c t)) / t, omega_c = g / (4 U), over the second half");
@@ -333,7 +356,7 @@ SolverStage run_time_domain(const Case& c, const PreparedHull& p, const std::vec
   stage.notes = time_domain_notes(s);
   const auto& o = s.grid.options();
   stage.details = toml::table{
-      {"linearization", "neumann-kelvin"},
+      {"linearization", c.run.linearization},
       {"hull_panels", static_cast<int64_t>(p.hull.mesh.n_panels())},
       {"free_surface_panels", static_cast<int64_t>(s.grid.n_panels())},
       {"unknowns_per_parity", static_cast<int64_t>(p.hull.mesh.n_panels() + s.grid.n_panels())},

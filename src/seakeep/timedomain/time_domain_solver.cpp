@@ -7,6 +7,7 @@
 #include "seakeep/baseflow/m_terms.hpp"
 #include "seakeep/core/dense_lu.hpp"
 #include "seakeep/core/error.hpp"
+#include "seakeep/freesurface/free_surface_flow.hpp"
 #include "seakeep/freesurface/surface_differences.hpp"
 #include "seakeep/influence/influence_blocks.hpp"
 
@@ -76,14 +77,27 @@ TimeDomainSolver::TimeDomainSolver(const mesh::PanelMesh& hull, const freesurfac
   const auto nf = static_cast<Eigen::Index>(n_fs_);
   const Eigen::Index n = nb + nf;
   normals_.resize(nb, 6);
-  const baseflow::HullFlow unit_stream = baseflow::uniform_stream_hull_flow(hull, 1.0, reference_point);
+  const baseflow::DoubleBodyFlow* db = options.double_body;
+  if (db != nullptr)
+    SEAKEEP_REQUIRE(db->speed() > 0.0 && db->hull().n_panels() == n_hull_ &&
+                        derivatives_ == SurfaceDerivatives::finite_difference,
+                    "the double-body time domain needs a double-body flow solved at U > 0 on this hull ("
+                        << n_hull_ << " panels, got " << db->hull().n_panels() << ") and the finite-difference "
+                        << "surface derivatives");
+  // The base flow at U = 1 on the hull: W and m_j.
+  const baseflow::HullFlow unit_stream = db != nullptr
+                                             ? baseflow::hull_flow(*db, options.m_terms, reference_point)
+                                             : baseflow::uniform_stream_hull_flow(hull, 1.0, reference_point);
+  const double unit = db != nullptr ? 1.0 / db->speed() : 1.0;
+  Eigen::MatrixXd w_unit(nb, 3);
   m_unit_.resize(nb, 6);
   Eigen::MatrixXd weight(nb, 3);  // 2 n_k dS for the parity's modes (the mirror half doubles them)
   for (Eigen::Index i = 0; i < nb; ++i) {
     const auto& panel = hull.panel(static_cast<std::size_t>(i));
     normals_.row(i).head<3>() = panel.normal().transpose();
     normals_.row(i).tail<3>() = (panel.centroid() - reference_point).cross(panel.normal()).transpose();
-    m_unit_.row(i) = unit_stream.m[static_cast<std::size_t>(i)].transpose();
+    m_unit_.row(i) = unit * unit_stream.m[static_cast<std::size_t>(i)].transpose();
+    w_unit.row(i) = unit * unit_stream.velocity[static_cast<std::size_t>(i)].transpose();
     for (Eigen::Index r = 0; r < 3; ++r) weight(i, r) = 2.0 * panel.area() * normals_(i, modes_[static_cast<std::size_t>(r)]);
   }
 
@@ -110,8 +124,27 @@ TimeDomainSolver::TimeDomainSolver(const mesh::PanelMesh& hull, const freesurfac
                                 : derivatives_ == SurfaceDerivatives::panel            ? 2
                                                                                        : 3;
   const auto n_side = static_cast<Eigen::Index>(beside_hull_.size());
-  const Eigen::Index n_rows = n_blocks * nf + n_side;
+  dy_column_ = n_blocks * nf + n_side;
+  const Eigen::Index n_rows = dy_column_ + (db != nullptr ? nf : 0);
   Eigen::MatrixXd rhs(n, n_rows + 6);
+  if (db != nullptr) {
+    // d_y over all centroids from the sheet, and the base flow on z = 0 at U = 1.
+    rhs.middleCols(dy_column_, nf) = columns(fb.k1[1], ff.k1[1]).transpose();
+    const auto flow = freesurface::surface_flow(*db, fs_points);
+    u_unit_.resize(nf);
+    v_unit_.resize(nf);
+    phi_zz_unit_.resize(nf);
+    dx_w2_unit_.resize(nf);
+    dy_w2_unit_.resize(nf);
+    for (Eigen::Index p = 0; p < nf; ++p) {
+      const auto& f = flow[static_cast<std::size_t>(p)];
+      u_unit_(p) = unit * f.u;
+      v_unit_(p) = unit * f.v;
+      phi_zz_unit_(p) = unit * f.phi_zz;
+      dx_w2_unit_(p) = unit * unit * f.dx_w2;
+      dy_w2_unit_(p) = unit * unit * f.dy_w2;
+    }
+  }
   if (n_side > 0) {
     // d_y beside the hull from the sheet (K1y A^-1): only the -y' d_y correction of those rows.
     const auto ky = columns(fb.k1[1], ff.k1[1]);
@@ -122,7 +155,12 @@ TimeDomainSolver::TimeDomainSolver(const mesh::PanelMesh& hull, const freesurfac
   if (n_blocks > 1) rhs.middleCols(nf, nf) = columns(fb.k1[0], ff.k1[0]).transpose();
   if (n_blocks > 2) rhs.middleCols(2 * nf, nf) = columns(fb.k2[xx], ff.k2[xx]).transpose();
   rhs.middleCols(n_rows, 3) = env_.rho * (columns(hb.k0, hf.k0).transpose() * weight);
-  rhs.middleCols(n_rows + 3, 3) = env_.rho * (columns(hb.k1[0], hf.k1[0]).transpose() * weight);
+  // rho int (w_B . grad phi) n_k dS: the fluid-side gradient rows weighted by the base flow at U = 1.
+  rhs.middleCols(n_rows + 3, 3).setZero();
+  for (std::size_t c = 0; c < 3; ++c)
+    if (!w_unit.col(static_cast<Eigen::Index>(c)).isZero(0.0))
+      rhs.middleCols(n_rows + 3, 3) += env_.rho * (columns(hb.k1[c], hf.k1[c]).transpose() *
+                                                   (w_unit.col(static_cast<Eigen::Index>(c)).asDiagonal() * weight));
   build_seconds_ = seconds_since(t0);
 
   const auto t1 = Clock::now();
@@ -170,17 +208,27 @@ void TimeDomainSolver::rates(std::span<const Problem> problems, double t, const 
     Eigen::MatrixXd phi_x = dx_ * phi, eta_x = dx_ * eta;
     if (!beside_hull_.empty()) {
       const auto n_side = static_cast<Eigen::Index>(beside_hull_.size());
-      const auto py = pt_.middleCols(nf, n_side);
-      const Eigen::MatrixXd phi_y = py.transpose() * r;
-      const Eigen::MatrixXd eta_y = py.bottomRows(nf).transpose() * eta;
+      const auto phi_y = d.middleRows(nf, n_side);  // the rows of P^T r beside the hull
+      const Eigen::MatrixXd eta_y = pt_.block(nb, nf, nf, n_side).transpose() * eta;
       for (Eigen::Index q = 0; q < n_side; ++q) {
         const auto& side = beside_hull_[static_cast<std::size_t>(q)];
         phi_x.row(static_cast<Eigen::Index>(side.panel)) -= side.slope * phi_y.row(q);
         eta_x.row(static_cast<Eigen::Index>(side.panel)) -= side.slope * eta_y.row(q);
       }
     }
-    phi_t = phi_x * u.asDiagonal() - g * eta;
-    eta_t = phi_z + eta_x * u.asDiagonal();
+    if (u_unit_.size() == 0) {
+      phi_t = phi_x * u.asDiagonal() - g * eta;
+      eta_t = phi_z + eta_x * u.asDiagonal();
+    } else {  // double body (SolverOptions::double_body)
+      const auto phi_y = d.middleRows(dy_column_, nf);
+      const Eigen::MatrixXd eta_y = pt_.block(nb, dy_column_, nf, nf).transpose() * eta;
+      const Eigen::MatrixXd w_phi = u_unit_.asDiagonal() * phi_x + v_unit_.asDiagonal() * phi_y;
+      const Eigen::MatrixXd w_eta = u_unit_.asDiagonal() * eta_x + v_unit_.asDiagonal() * eta_y;
+      const Eigen::MatrixXd w2_phi = dx_w2_unit_.asDiagonal() * phi_x + dy_w2_unit_.asDiagonal() * phi_y;
+      phi_t = -w_phi * u.asDiagonal() - g * eta;
+      eta_t = phi_z + w2_phi * (u.array().square() / (2.0 * g)).matrix().asDiagonal() - w_eta * u.asDiagonal() +
+              (phi_zz_unit_.asDiagonal() * eta) * u.asDiagonal();
+    }
   } else {
     const auto phi_x = d.middleRows(nf, nf);
     phi_t = phi_x * u.asDiagonal() - g * eta;
@@ -202,13 +250,13 @@ void TimeDomainSolver::rates(std::span<const Problem> problems, double t, const 
   }
   if (force == nullptr) return;
   r_dot.bottomRows(nf) = phi_t;
-  // F = rho int (phi_t - U phi_x) n dS = force rows: K0_B sigma_dot - U K1x_B sigma.
+  // F = rho int (phi_t + W . grad phi) n dS = force rows: K0_B sigma_dot + U (w_B . K1_B) sigma.
   const Eigen::MatrixXd f0 = force_t_.leftCols(3).transpose() * r_dot;
   const Eigen::MatrixXd f1 = force_t_.rightCols(3).transpose() * r;
   force->assign(problems.size(), Vector6d::Zero());
   for (Eigen::Index c = 0; c < np; ++c)
     for (Eigen::Index k = 0; k < 3; ++k)
-      (*force)[static_cast<std::size_t>(c)](modes_[static_cast<std::size_t>(k)]) = f0(k, c) - u(c) * f1(k, c);
+      (*force)[static_cast<std::size_t>(c)](modes_[static_cast<std::size_t>(k)]) = f0(k, c) + u(c) * f1(k, c);
 }
 
 History TimeDomainSolver::run(std::span<const Problem> problems, const RunOptions& options) const {
@@ -227,6 +275,9 @@ History TimeDomainSolver::run(std::span<const Problem> problems, const RunOption
                                << pr.stream.ramp_time << " s");
     SEAKEEP_REQUIRE(!pr.steady_disturbance || parity_sign_ > 0.0,
                     "problem " << c << ": the steady disturbance is y-even; this solver has the odd parity");
+    SEAKEEP_REQUIRE(!pr.steady_disturbance || u_unit_.size() == 0,
+                    "problem " << c << ": the double-body time domain solves forced motions only (the steady "
+                               << "problem's forcing is not implemented)");
     if (pr.mode >= 0) {
       SEAKEEP_REQUIRE(pr.mode < 6 && (pr.mode % 2 == 0) == (parity_sign_ > 0.0),
                       "problem " << c << ": mode " << pr.mode + 1 << " is not of this solver's parity");

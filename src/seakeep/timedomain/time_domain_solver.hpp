@@ -29,6 +29,7 @@
 
 #pragma once
 
+#include "seakeep/baseflow/m_terms.hpp"
 #include "seakeep/core/environment.hpp"
 #include "seakeep/freesurface/free_surface_grid.hpp"
 #include "seakeep/freesurface/surface_differences.hpp"
@@ -49,9 +50,6 @@
 #include <utility>
 #include <vector>
 
-namespace seakeep::baseflow {
-class DoubleBodyFlow;
-}
 
 namespace seakeep::timedomain {
 
@@ -83,6 +81,18 @@ enum class SurfaceDerivatives {
 struct SolverOptions {
   freesurface::BeachOptions beach;
   SurfaceDerivatives derivatives = SurfaceDerivatives::finite_difference;
+  /// The double-body linearization (equation sheet §2.1) when set: the base flow of this solution
+  /// (at any U_B > 0), scaled to the stream U(t) of each problem (W, Phi_zz and m_j linear in U,
+  /// grad W^2 quadratic). On z = 0:
+  ///   phi_t = -(u phi_x + v phi_y) - g eta,
+  ///   eta_t = phi_z + (d_x W^2 phi_x + d_y W^2 phi_y) / (2 g) - (u eta_x + v eta_y) + Phi_zz eta,
+  /// on the hull the m_j of the double-body flow (by `m_terms`), and the pressure
+  /// -rho (phi_t + W . grad phi). d_x by the differences, d_y from the sheet (K1y A^-1; the
+  /// y-terms carry v, small beside a slender hull). Forced motions only (the steady problem's
+  /// forcing is not implemented) and SurfaceDerivatives::finite_difference only. Used in the
+  /// constructor only. nullptr: Neumann-Kelvin.
+  const baseflow::DoubleBodyFlow* double_body = nullptr;
+  baseflow::MTermMethod m_terms = baseflow::MTermMethod::surface_fit;  ///< double body: how m_j is computed
 };
 
 /// One problem of a run: the stream and at most one forced mode. All problems of a run share the
@@ -195,7 +205,12 @@ class TimeDomainSolver {
   Eigen::SparseMatrix<double> dx_;  // finite_difference: d/dx on the grid
   Eigen::VectorXd interior_;        // finite_difference: 0 on the inflow edge, 1 elsewhere
   std::vector<freesurface::LineSlope> beside_hull_;  // finite_difference: rows corrected by the sheet's d_y
-  Eigen::MatrixXd force_t_;  // N x 6: force rows^T: [rho W^T K0_B, rho W^T K1x_B] A^-1, the parity's 3 modes
+  Eigen::MatrixXd force_t_;  // N x 6: force rows^T: [rho w^T K0_B, rho w^T (w_B . K1_B)] A^-1, the parity's 3 modes
+                             // (w = 2 n_k dS; w_B the base flow at U = 1: -x-hat for Neumann-Kelvin)
+  // Double body: the base flow on z = 0 at U = 1 (u, v, Phi_zz at the centroids; d(W^2) / 2g),
+  // and where P^T's d_y columns over all centroids start (empty / 0 for Neumann-Kelvin).
+  Eigen::VectorXd u_unit_, v_unit_, phi_zz_unit_, dx_w2_unit_, dy_w2_unit_;
+  Eigen::Index dy_column_ = 0;
   double build_seconds_ = 0.0;
   double factor_seconds_ = 0.0;
   double precompute_seconds_ = 0.0;
