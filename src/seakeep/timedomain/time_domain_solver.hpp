@@ -3,7 +3,8 @@
 
 /// @file
 /// Time-domain linear Rankine panel solver, Neumann-Kelvin (issue 7; equation sheet §6 with errata
-/// E6-E8; theory/4 §1.6, the thesis's Runge-Kutta scheme). Constant sources on the port half of the
+/// E6-E8; theory/4 §1.6, the thesis's Runge-Kutta scheme), or about the double-body flow
+/// (SolverOptions::double_body, equation sheet §2.1; the NK equations below are its W = -U x-hat case). Constant sources on the port half of the
 /// hull (one y-parity per solver) and on a free-surface grid collocated at its own centroids
 /// (no shift: the initial-value problem needs no radiation condition, the beach absorbs).
 ///
