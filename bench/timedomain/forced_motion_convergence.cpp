@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,13 +50,14 @@ int main(int argc, char** argv) {
   const double tn = std::sqrt(length / env.g);
   std::printf("Journee III, Fr 0.3, U = %.4f m/s, hull %zu panels (half), %s\n", speed, hull.n_panels(),
               double_body ? "double body" : "Neumann-Kelvin");
-  const baseflow::DoubleBodyFlow flow(hull, speed);
+  const std::optional<baseflow::DoubleBodyFlow> flow =
+      double_body ? std::optional<baseflow::DoubleBodyFlow>(std::in_place, hull, speed) : std::nullopt;
   for (const double ppl : ppls) {
     // Frequency-domain reference: NK, grid Seconda at the same density.
     const freesurface::FreeSurfaceGrid fd_grid(wl, {.upstream = 0.4, .downstream = 0.8, .side = 1.6, .panels_per_length = ppl});
     const frequency::RankineSolver fd =
         double_body ? frequency::RankineSolver(hull, fd_grid,
-                                               frequency::double_body_samples(flow, fd_grid, speed, baseflow::MTermMethod::surface_fit),
+                                               frequency::double_body_samples(*flow, fd_grid, speed, baseflow::MTermMethod::surface_fit),
                                                env)
                     : frequency::RankineSolver(hull, fd_grid, speed, env);
     const freesurface::FreeSurfaceGrid grid(wl, {.upstream = extent[0], .downstream = extent[1], .side = extent[2],
@@ -64,7 +66,7 @@ int main(int argc, char** argv) {
       for (const double strength : strengths) {
         const timedomain::TimeDomainSolver td(hull, grid, influence::YReflection::even, env, Eigen::Vector3d::Zero(),
                                               {.beach = {.width = width, .strength = strength},
-                                               .double_body = double_body ? &flow : nullptr});
+                                               .double_body = flow ? &*flow : nullptr});
         std::printf("ppl %g: FD N = %zu, TD N = %zu (build %.1f s, LU %.1f s, P %.1f s), beach %.2f L x %.2f\n", ppl,
                     fd.n_unknowns(), td.n_unknowns(), td.build_seconds(), td.factor_seconds(), td.precompute_seconds(),
                     width, strength);

@@ -20,8 +20,8 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <numbers>
-#include <optional>
 #include <sstream>
 
 namespace seakeep::io {
@@ -54,6 +54,9 @@ struct Setup {
   double speed_ramp_time = 0;     // [s], start = "ramp"
   std::size_t snapshot_every = 0;  // steps between the eta snapshots of the resistance run (0: none)
   td::Vector6d amplitude = td::Vector6d::Zero();  // forced motion amplitudes [m, rad]
+  // The double-body flow at U = 1 m/s (linear in U: the solver and the start scale it to each
+  // speed), for the double-body linearization or start; null otherwise.
+  std::shared_ptr<const baseflow::DoubleBodyFlow> double_body = nullptr;
 
   [[nodiscard]] double g() const { return c.environment.g; }
   [[nodiscard]] double length() const { return p.reference_length; }
@@ -117,6 +120,8 @@ Setup make_setup(const Case& c, const PreparedHull& p, std::ostream& log, std::v
   const double a = in.motion_amplitude.value_or(draft_fraction * p.hydrostatics.draft());
   const double beam = p.hull.beam.value_or(p.hydrostatics.beam());
   s.amplitude << a, a, a, a / beam, a / s.length(), a / s.length();
+  if (c.run.linearization == "double-body" || in.start == "double-body")
+    s.double_body = std::make_shared<const baseflow::DoubleBodyFlow>(p.hull.mesh, 1.0);
   return s;
 }
 
@@ -205,7 +210,7 @@ void wave_resistance(const Setup& s, const td::TimeDomainSolver& even, const Res
   const std::string& start = s.c.time_domain.start;
   td::Problem pr = td::steady_advance({sp.speed, start == "ramp" ? s.speed_ramp_time : 0.0});
   if (start == "double-body")
-    pr.initial_potential = td::double_body_initial_potential(baseflow::DoubleBodyFlow(s.p.hull.mesh, sp.speed), s.grid, sp.speed);
+    pr.initial_potential = td::double_body_initial_potential(*s.double_body, s.grid, sp.speed);
   const td::History h =
       run_logged(s, even, std::span(&pr, 1), s.resistance_duration, "resistance", out.report, log, s.snapshot_every);
   out.resistance = {sp.froude, sp.speed, h.time, {}};
@@ -234,10 +239,7 @@ SpeedResult solve_speed(const Setup& s, const RestoringAtSpeed& sp, std::ostream
   out.report = toml::table{{"froude", sp.froude}, {"speed", sp.speed}};
   // Double body: the forced motions about the double-body flow; the wave resistance stays the
   // Neumann-Kelvin steady problem (the double-body steady forcing is not implemented).
-  const std::optional<baseflow::DoubleBodyFlow> flow =
-      s.c.run.linearization == "double-body" ? std::optional<baseflow::DoubleBodyFlow>(std::in_place, s.p.hull.mesh, sp.speed)
-                                             : std::nullopt;
-  const baseflow::DoubleBodyFlow* db = flow ? &*flow : nullptr;
+  const baseflow::DoubleBodyFlow* db = s.c.run.linearization == "double-body" ? s.double_body.get() : nullptr;
   const td::TimeDomainSolver even = build_solver(s, influence::YReflection::even, "even", out.report, log);
   if (!s.omegas.empty()) {
     out.radiation.speed = sp.speed;

@@ -127,9 +127,11 @@ TimeDomainSolver::TimeDomainSolver(const mesh::PanelMesh& hull, const freesurfac
   dy_column_ = n_blocks * nf + n_side;
   const Eigen::Index n_rows = dy_column_ + (db != nullptr ? nf : 0);
   Eigen::MatrixXd rhs(n, n_rows + 6);
+  // The sheet's d_y rows: beside the hull (the differences' correction) and, for the double body, everywhere.
+  const Eigen::MatrixXd ky = n_side > 0 || db != nullptr ? columns(fb.k1[1], ff.k1[1]) : Eigen::MatrixXd();
   if (db != nullptr) {
     // d_y over all centroids from the sheet, and the base flow on z = 0 at U = 1.
-    rhs.middleCols(dy_column_, nf) = columns(fb.k1[1], ff.k1[1]).transpose();
+    rhs.middleCols(dy_column_, nf) = ky.transpose();
     const auto flow = freesurface::surface_flow(*db, fs_points);
     u_unit_.resize(nf);
     v_unit_.resize(nf);
@@ -147,7 +149,6 @@ TimeDomainSolver::TimeDomainSolver(const mesh::PanelMesh& hull, const freesurfac
   }
   if (n_side > 0) {
     // d_y beside the hull from the sheet (K1y A^-1): only the -y' d_y correction of those rows.
-    const auto ky = columns(fb.k1[1], ff.k1[1]);
     for (Eigen::Index r = 0; r < n_side; ++r)
       rhs.col(n_blocks * nf + r) = ky.row(static_cast<Eigen::Index>(beside_hull_[static_cast<std::size_t>(r)].panel)).transpose();
   }
