@@ -3,6 +3,10 @@
 set(SEAKEEP_ALL_LIBS seakeep_io seakeep_resistance seakeep_strip seakeep_spectra seakeep_motions seakeep_results seakeep_baseflow seakeep_freesurface seakeep_frequency seakeep_timedomain seakeep_hydrostatics
     seakeep_mesh seakeep_hull seakeep_influence seakeep_analytic seakeep_core)
 set(SEAKEEP_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+# Test programs write their scratch files under the build tree (TMPDIR), not the machine's /tmp:
+# they go with the build folder and a failed test's files stay there to be read.
+set(SEAKEEP_TEST_TMPDIR ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+file(MAKE_DIRECTORY ${SEAKEEP_TEST_TMPDIR})
 
 function(seakeep_add_test_programs tier)
   file(GLOB_RECURSE files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${tier}/test_*.cpp)
@@ -21,7 +25,8 @@ function(seakeep_add_test_programs tier)
     target_link_libraries(${target} PRIVATE ${libs} GTest::gtest GTest::gtest_main seakeep_warnings)
     target_compile_definitions(${target} PRIVATE SEAKEEP_TEST_DATA_DIR="${SEAKEEP_TEST_DATA_DIR}"
                                SEAKEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    gtest_discover_tests(${target} PROPERTIES LABELS ${tier} DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS ${tier} ENVIRONMENT "TMPDIR=${SEAKEEP_TEST_TMPDIR}")
   endforeach()
 endfunction()
 

@@ -8,5 +8,5 @@ target_compile_definitions(cli_tests PRIVATE SEAKEEP_EXE="$<TARGET_FILE:seakeep>
                            SEAKEEP_CLI_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch"
                            SEAKEEP_MPIEXEC="${SEAKEEP_MPIEXEC}"
                            SEAKEEP_MPI_LSAN_SUPPRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/lsan_mpi.supp")
-gtest_discover_tests(cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60
-                     ENVIRONMENT "ASAN_OPTIONS=exitcode=86:detect_leaks=1;UBSAN_OPTIONS=halt_on_error=1:exitcode=87:print_stacktrace=1")
+# The sanitizers' exit codes (86 ASan, 87 UBSan) are set by the asan-ubsan test preset.
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)

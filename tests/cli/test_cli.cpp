@@ -12,6 +12,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -121,7 +122,9 @@ TEST_P(Examples, RunAndWriteEveryOutput) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
     EXPECT_FALSE(fs::exists(out / (std::string(f) + ".partial"))) << f;
   }
-  if (GetParam().rfind("wigley3", 0) == 0) {
+  if (GetParam().find("time_domain") != std::string::npos) {
+    for (const char* f : {"radiation.csv", "resistance.csv", "forces.csv"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  } else if (GetParam().rfind("wigley3", 0) == 0) {
     for (const char* f : {"radiation.csv", "excitation.csv", "motions.csv", "statistics.csv"}) {
       EXPECT_TRUE(fs::exists(out / f)) << f;
     }
@@ -133,7 +136,16 @@ TEST_P(Examples, RunAndWriteEveryOutput) {
   EXPECT_NE(text.str().find("\nquantity,value\n"), std::string::npos);
 }
 
-INSTANTIATE_TEST_SUITE_P(Shipped, Examples, ::testing::Values("wigley3", "hemisphere", "sphere", "wigley3_strip"));
+/// Every examples/*.toml, so that a new example is tested without being listed here.
+std::vector<std::string> shipped_examples() {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(fs::path(SEAKEEP_SOURCE_DIR) / "examples"))
+    if (e.path().extension() == ".toml") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, Examples, ::testing::ValuesIn(shipped_examples()));
 
 TEST(Cli, StripExampleWritesSolverOutputsAndHeaveRaoTendsToOneInLongWaves) {
   const fs::path out = fs::path(SEAKEEP_CLI_SCRATCH) / "wigley3_strip_raos";
