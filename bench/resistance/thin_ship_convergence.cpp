@@ -9,6 +9,7 @@
 // Run: build/release/bench/thin_ship_convergence [B/L,...] [Fr,...] [ppl,...] [hull panels length]
 //      [hull panels girth] [upstream] [downstream] [side]   (extents in ship lengths)
 
+#include "../frequency/arguments.hpp"
 #include "seakeep/hull/wigley.hpp"
 #include "seakeep/mesh/hull_meshing.hpp"
 #include "seakeep/resistance/michell_integral.hpp"
@@ -17,21 +18,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 #include <string>
 #include <vector>
 
-namespace {
-
-std::vector<double> parse_list(const std::string& text) {
-  std::vector<double> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) out.push_back(std::stod(item));
-  return out;
-}
-
-}  // namespace
+using seakeep::bench::parse_list;
 
 int main(int argc, char** argv) {
   using namespace seakeep;

@@ -13,7 +13,8 @@
 // and their relative differences for analysis windows ending at several times (the transient).
 // Run: low_tau_forced_motion_convergence [omega',...] [ppl,...] [periods] [window periods]
 //      [dt factor,...] [td beach width L (0: as FD)] [td beach strength (0: as FD)] [growth]
-//      [uniform_lengths] [differences|panel: the time domain's phi_x, eta_x]
+//      [uniform_lengths] [differences|panel: the time domain's phi_x, eta_x] [Froude number, 0.2]
+//      [hull panels along the length, 30] [hull panels around the girth, 6]
 
 #include "../frequency/arguments.hpp"
 #include "seakeep/freesurface/free_surface_grid.hpp"
@@ -50,13 +51,15 @@ int main(int argc, char** argv) {
   const double uniform = argc > 9 ? std::stod(argv[9]) : 0.5;
   const auto derivatives = argc > 10 && std::string(argv[10]) == "panel" ? timedomain::SurfaceDerivatives::panel
                                                                           : timedomain::SurfaceDerivatives::finite_difference;
+  const double froude = argc > 11 ? std::stod(argv[11]) : 0.2;
+  const int hull_length = argc > 12 ? std::stoi(argv[12]) : 30;
+  const int hull_girth = argc > 13 ? std::stoi(argv[13]) : 6;
   const Environment env;
   const mesh::PanelMesh hull = mesh::mesh_half_breadth_hull(hull::WigleyHull(*hull::wigley_form("journee-III")),
-                                                            {.panels_length = 30, .panels_girth = 6});
+                                                            {.panels_length = hull_length, .panels_girth = hull_girth});
   const auto hs = hydrostatics::compute_hydrostatics(hull);
   const auto wl = freesurface::waterline_of(hull);
   const double length = wl.x.back() - wl.x.front();
-  const double froude = 0.2;
   const double speed = froude * std::sqrt(env.g * length);
   const double rv = env.rho * hs.volume;
   const double tn = std::sqrt(length / env.g);
