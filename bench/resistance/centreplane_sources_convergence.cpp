@@ -18,7 +18,7 @@
 //      the sheet's K2xx, or by five-point differences of the potential at the centroids along the line]
 //      [submergence d/L: 0, the Wigley's sheet up to z = 0; > 0, a submerged lens f = (B/2)(1 - xi^2)
 //      (1 - zeta^2) with zeta = (z + d + T/2)/(T/2), from z = -d - T to -d, and no hull run]
-//      [growth,growth_start L,max_spacing L of the outer panels: 1,0,0 uniform]
+//      [growth,growth_start L,max_spacing L of the outer panels,waterline rows: 1,0,0,4 uniform]
 
 #include "../frequency/arguments.hpp"
 #include "seakeep/core/dense_lu.hpp"
@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
   const std::vector<double> extent = parse_list(argc > 9 ? argv[9] : "0.3,0.5,0.4");
   const bool differences = argc > 10 && std::string(argv[10]) == "differences";
   const double submergence = argc > 11 ? std::stod(argv[11]) : 0.0;
-  const std::vector<double> grading = parse_list(argc > 12 ? argv[12] : "1,0,0");
+  const std::vector<double> grading = parse_list(argc > 12 ? argv[12] : "1,0,0,4");
   const Environment env;
   const double length = 1.0, draft = length / 16.0, beam = b_over_l * length;
   const hull::WigleyHull wigley(
@@ -104,7 +104,8 @@ int main(int argc, char** argv) {
     for (const double ppl : densities) {
       const freesurface::FreeSurfaceGrid grid(waterline,
                                               {.upstream = extent[0], .downstream = extent[1], .side = extent[2], .panels_per_length = ppl,
-                                               .growth = grading[0], .max_spacing = grading[2], .growth_start = grading[1]});
+                                               .waterline_rows = grading.size() > 3 ? static_cast<int>(grading[3]) : 4, .growth = grading[0],
+                                               .max_spacing = grading[2], .growth_start = grading[1]});
       // The free-surface panels the sheet case solves for: the grid's, raised by `height` spacings.
       mesh::PanelMesh surface("free surface", mesh::Symmetry::port_starboard);
       const double lift = height * length / ppl;
