@@ -18,7 +18,7 @@
 //      the sheet's K2xx, or by five-point differences of the potential at the centroids along the line]
 //      [submergence d/L: 0, the Wigley's sheet up to z = 0; > 0, a submerged lens f = (B/2)(1 - xi^2)
 //      (1 - zeta^2) with zeta = (z + d + T/2)/(T/2), from z = -d - T to -d, and no hull run]
-//      [growth,growth_start L,max_spacing L of the outer panels,waterline rows: 1,0,0,4 uniform]
+//      [growth,growth_start L,max_spacing L of the outer panels,waterline rows,waterline refinement: 1,0,0,4,1 uniform]
 
 #include "../frequency/arguments.hpp"
 #include "seakeep/core/dense_lu.hpp"
@@ -105,7 +105,8 @@ int main(int argc, char** argv) {
       const freesurface::FreeSurfaceGrid grid(waterline,
                                               {.upstream = extent[0], .downstream = extent[1], .side = extent[2], .panels_per_length = ppl,
                                                .waterline_rows = grading.size() > 3 ? static_cast<int>(grading[3]) : 4, .growth = grading[0],
-                                               .max_spacing = grading[2], .growth_start = grading[1]});
+                                               .max_spacing = grading[2], .growth_start = grading[1],
+                                               .waterline_refinement = grading.size() > 4 ? grading[4] : 1.0});
       // The free-surface panels the sheet case solves for: the grid's, raised by `height` spacings.
       mesh::PanelMesh surface("free surface", mesh::Symmetry::port_starboard);
       const double lift = height * length / ppl;

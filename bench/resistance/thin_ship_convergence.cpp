@@ -8,6 +8,7 @@
 // wetted surface for both, so the ratio is R_NK / R_Michell.
 // Run: build/release/bench/thin_ship_convergence [B/L,...] [Fr,...] [ppl,...] [hull panels length]
 //      [hull panels girth] [upstream] [downstream] [side]   (extents in ship lengths)
+//      [waterline refinement: the free-surface rows at the hull h / r wide, growing to h; 1 uniform]
 
 #include "../frequency/arguments.hpp"
 #include "seakeep/hull/wigley.hpp"
@@ -33,12 +34,13 @@ int main(int argc, char** argv) {
   const double upstream = argc > 6 ? std::stod(argv[6]) : 0.3;
   const double downstream = argc > 7 ? std::stod(argv[7]) : 0.5;
   const double side = argc > 8 ? std::stod(argv[8]) : 0.4;
+  const double refinement = argc > 9 ? std::stod(argv[9]) : 1.0;
   const Environment env;
   const double length = 1.0;
   std::printf("# standard Wigley, L = %.1f m, T/L = 1/16; hull %d x %d panels (port half, cosine ends);\n", length,
               panels_length, panels_girth);
-  std::printf("# free surface %.2f L ahead, %.2f L behind, %.2f L aside; Cw = R / (rho U^2 S / 2), S of the mesh\n",
-              upstream, downstream, side);
+  std::printf("# free surface %.2f L ahead, %.2f L behind, %.2f L aside, waterline refinement %.2f; Cw = R / (rho U^2 S / 2), S of the mesh\n",
+              upstream, downstream, side, refinement);
   std::printf("%6s %5s %5s %7s %6s %11s %11s %8s %8s %8s\n", "B/L", "Fr", "ppl", "ppw", "N", "Cw_NK", "Cw_Michell",
               "NK/Mi-1", "t_asm_s", "t_lu_s");
   for (const double b_over_l : beams) {
@@ -55,7 +57,8 @@ int main(int argc, char** argv) {
           resistance::resistance_coefficient(michell.resistance, env.rho, speed, hull.wetted_area());
       for (const double ppl : densities) {
         const freesurface::FreeSurfaceGrid grid(
-            waterline, {.upstream = upstream, .downstream = downstream, .side = side, .panels_per_length = ppl});
+            waterline, {.upstream = upstream, .downstream = downstream, .side = side, .panels_per_length = ppl,
+                       .waterline_refinement = refinement});
         const auto s = resistance::solve_steady_neumann_kelvin(hull, grid, speed, env);
         const double ppw = 2.0 * std::numbers::pi * fr * fr * ppl;  // panels per transverse wavelength
         std::printf("%6.3f %5.2f %5.0f %7.1f %6zu %11.4e %11.4e %8.4f %8.2f %8.2f\n", b_over_l, fr, ppl, ppw,

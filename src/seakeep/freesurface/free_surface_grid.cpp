@@ -143,6 +143,8 @@ FreeSurfaceGrid::FreeSurfaceGrid(const Waterline& wl, const GridOptions& options
                   "free_surface.growth must be in [1, 2] (ratio of successive outer panel sides), got " << options.growth);
   SEAKEEP_REQUIRE(options.growth_start >= 0.0 && std::isfinite(options.growth_start),
                   "free_surface.growth_start must be >= 0 ship lengths, got " << options.growth_start);
+  SEAKEEP_REQUIRE(options.waterline_refinement >= 1.0 && options.waterline_refinement <= 16.0,
+                  "free_surface.waterline_refinement must be in [1, 16], got " << options.waterline_refinement);
   SEAKEEP_REQUIRE(options.max_spacing >= 0.0 && std::isfinite(options.max_spacing),
                   "free_surface.max_spacing must be >= 0 ship lengths, got " << options.max_spacing);
 
@@ -176,6 +178,22 @@ FreeSurfaceGrid::FreeSurfaceGrid(const Waterline& wl, const GridOptions& options
   y_band_ = y_max + std::max(options.waterline_rows * h, min_band_clearance * ship_length_);
   n_waterline_rows_ = static_cast<std::size_t>(std::max<double>(options.waterline_rows, std::ceil((y_band_ - y_max) / h - 1e-9))) +
                       static_cast<std::size_t>(std::ceil(y_max / h));
+  // Fractions t of the band width at the row boundaries: uniform, or refined toward the hull with
+  // widths (in the widest band, y_band at the ends) h / refinement growing to h.
+  std::vector<double> t_rows;
+  if (options.waterline_refinement > 1.0) {
+    std::vector<double> widths;
+    double total = 0.0;
+    for (double w = h / options.waterline_refinement; total < y_band_ - 1e-9 * h; w = std::min(h, w * waterline_refinement_growth)) {
+      widths.push_back(w);
+      total += w;
+    }
+    n_waterline_rows_ = widths.size();
+    t_rows.push_back(0.0);
+    double sum = 0.0;
+    for (const double w : widths) t_rows.push_back((sum += w) / total);
+    t_rows.back() = 1.0;
+  }
   const double y_side = options.side * ship_length_;
   SEAKEEP_REQUIRE(y_side > y_band_, "free_surface.side = " << options.side << " L = " << y_side
                                                            << " m must exceed the waterline band, y_max + waterline_rows h = "
@@ -189,7 +207,7 @@ FreeSurfaceGrid::FreeSurfaceGrid(const Waterline& wl, const GridOptions& options
   auto node_y = [&](std::size_t r, double x) {
     if (r <= n_waterline_rows_) {
       const double y_in = half_breadth_at(wl, x);
-      const double t = static_cast<double>(r) / static_cast<double>(n_waterline_rows_);
+      const double t = t_rows.empty() ? static_cast<double>(r) / static_cast<double>(n_waterline_rows_) : t_rows[r];
       return (1.0 - t) * y_in + t * y_band_;
     }
     return y_outer[r - n_waterline_rows_];

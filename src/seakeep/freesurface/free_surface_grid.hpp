@@ -86,7 +86,18 @@ struct GridOptions {
   /// hull part (and from the waterline band), in ship lengths, then grow: at forward speed the
   /// short waves behind the ship need h there. >= 0.
   double growth_start = 0.0;
+  /// Lateral refinement at the hull: the waterline rows start at h / waterline_refinement next
+  /// to the hull and widen by waterline_refinement_growth per row up to h (fractions of the band
+  /// width, so that the spacing is <= h at every station). The short diverging waves of a
+  /// surface-piercing hull are made at the waterline (docs/validation.md, thin ships). 1 keeps
+  /// the uniform rows. In [1, 16]. For studies only, not a case-file key: with the shifted
+  /// collocation the thin rows can make the steady system nearly singular (measured: Michell's
+  /// sheet at Fr 0.2 and 30 panels/L with 2, at Fr 0.3 with 2.5 and more; values off by 10^4).
+  double waterline_refinement = 1.0;
 };
+
+/// Ratio of successive row widths of the refined waterline rows (GridOptions::waterline_refinement).
+inline constexpr double waterline_refinement_growth = 1.2;
 
 class FreeSurfaceGrid {
  public:

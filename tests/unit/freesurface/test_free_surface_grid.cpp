@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace seakeep::freesurface {
 namespace {
@@ -205,6 +206,43 @@ TEST(FreeSurfaceGrid, GradedOuterPartsGrowAwayFromTheHullUpToTheCap) {
   EXPECT_THROW(FreeSurfaceGrid(wl, opt), InputError);
   opt.growth = 1.2;
   opt.max_spacing = -1.0;
+  EXPECT_THROW(FreeSurfaceGrid(wl, opt), InputError);
+}
+
+TEST(FreeSurfaceGrid, RefinedWaterlineRowsStartAtAFractionOfTheSpacingAndGrowToIt) {
+  const Waterline wl = waterline_of(small_wigley());
+  GridOptions opt = small_options();
+  const FreeSurfaceGrid uniform(wl, opt);
+  opt.waterline_refinement = 1.0;
+  EXPECT_EQ(FreeSurfaceGrid(wl, opt).n_lines(), uniform.n_lines());  // 1 is the uniform grid
+  opt.waterline_refinement = 4.0;
+  const FreeSurfaceGrid grid(wl, opt);
+  const double h = grid.nominal_spacing();
+  EXPECT_NEAR(grid.band_half_width(), uniform.band_half_width(), 1e-15);
+  // Row widths at the upstream end (no hull: the band is widest, y_band) and amidships.
+  const auto widths = [&](std::size_t i) {
+    std::vector<double> w;
+    for (std::size_t k = 0; k < grid.n_waterline_rows(); ++k) {
+      const auto& panel = grid.mesh().panel(grid.index(i, k));
+      w.push_back(panel.vertex(3).y() - panel.vertex(0).y());
+    }
+    return w;
+  };
+  const auto ends = widths(grid.n_streamwise() - 1);
+  // The first row h / 4, scaled down by at most one row in the band to fit it exactly.
+  EXPECT_LE(ends.front(), h / 4.0 * (1.0 + 1e-12));
+  EXPECT_GE(ends.front(), h / 4.0 * (1.0 - h / grid.band_half_width()));
+  for (std::size_t k = 1; k < ends.size(); ++k) {
+    EXPECT_LE(ends[k], waterline_refinement_growth * ends[k - 1] * (1.0 + 1e-12)) << "row " << k;
+    EXPECT_LE(ends[k], h * (1.0 + 1e-12)) << "row " << k;
+  }
+  EXPECT_GT(grid.n_waterline_rows(), uniform.n_waterline_rows());
+  std::size_t mid = 0;
+  while (grid.x_nodes()[mid + 1] < 0.5 * (wl.x.front() + wl.x.back())) ++mid;
+  EXPECT_LT(widths(mid).front(), ends.front());  // the hull narrows the band there
+  opt.waterline_refinement = 0.5;
+  EXPECT_THROW(FreeSurfaceGrid(wl, opt), InputError);
+  opt.waterline_refinement = 20.0;
   EXPECT_THROW(FreeSurfaceGrid(wl, opt), InputError);
 }
 
