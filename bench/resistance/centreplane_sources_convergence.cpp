@@ -90,8 +90,8 @@ int main(int argc, char** argv) {
               "# sheet's free-surface sources %.2f spacings above z = 0; phi_xx %s\n",
               hull_nx, hull_nz, extent[0], extent[1], extent[2], height,
               differences ? "by 5-point differences of phi along the lines" : "from the sheet (K2xx)");
-  std::printf("%5s %5s %6s %12s %12s %9s %12s %9s\n", "Fr", "ppl", "N_fs", "R_sheet", "R_Michell", "sheet-1",
-              "R_hull", "hull-1");
+  std::printf("%5s %5s %6s %12s %12s %9s %12s %9s %9s\n", "Fr", "ppl", "N_fs", "R_sheet", "R_Michell", "sheet-1",
+              "R_hull", "hull-1", "rcond_fs");
   for (const double fr : froudes) {
     const double speed = fr * std::sqrt(env.g * length);
     const double michell =
@@ -173,7 +173,9 @@ int main(int argc, char** argv) {
         a += u2 * (d2 * pf.k0);
         rhs -= u2 * (d2 * (pc.k0 * sigma_sheet));
       }
-      const Eigen::VectorXd sigma_fs = DenseLu<double>(std::move(a)).solve(rhs);
+      const DenseLu<double> lu(std::move(a));
+      const Eigen::VectorXd sigma_fs = lu.solve(rhs);
+      const double rcond = lu.reciprocal_condition();
       influence::AssemblyOptions sheet_from_fs;
       sheet_from_fs.blocks = {.potential = false, .velocity = true, .gradient = false, .normal_velocity = false};
       sheet_from_fs.images.y = influence::YReflection::even;
@@ -185,8 +187,8 @@ int main(int argc, char** argv) {
         r_sheet += env.rho * sigma_sheet(j) * sheet.panel(static_cast<std::size_t>(j)).area() * u_x(j);
       const double r_hull = submergence > 0.0 ? std::nan("")
                                               : resistance::solve_steady_neumann_kelvin(hull, grid, speed, env).wave_resistance;
-      std::printf("%5.2f %5.0f %6td %12.5e %12.5e %9.4f %12.5e %9.4f\n", fr, ppl, nf, r_sheet, michell,
-                  r_sheet / michell - 1.0, r_hull, r_hull / michell - 1.0);
+      std::printf("%5.2f %5.0f %6td %12.5e %12.5e %9.4f %12.5e %9.4f %9.2e\n", fr, ppl, nf, r_sheet, michell,
+                  r_sheet / michell - 1.0, r_hull, r_hull / michell - 1.0, rcond);
       std::fflush(stdout);
     }
   }

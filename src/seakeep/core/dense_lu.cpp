@@ -11,6 +11,7 @@
 
 #include <lapacke.h>
 
+#include <sstream>
 #include <string>
 #include <type_traits>
 
@@ -76,5 +77,20 @@ double DenseLu<Scalar>::reciprocal_condition() const {
 
 template class DenseLu<double>;
 template class DenseLu<std::complex<double>>;
+
+template <class Scalar>
+void require_regular(const DenseLu<Scalar>& lu, const std::string& what) {
+  const double rcond = lu.reciprocal_condition();
+  if (rcond < numerically_singular_rcond) {
+    std::ostringstream message;
+    message << what << " is numerically singular (reciprocal condition number " << rcond << " < "
+            << numerically_singular_rcond << "): its solution would carry no correct digits; change the grid "
+            << "density or extent";
+    throw ConvergenceError(message.str(), 0, rcond);
+  }
+}
+
+template void require_regular(const DenseLu<double>&, const std::string&);
+template void require_regular(const DenseLu<std::complex<double>>&, const std::string&);
 
 }  // namespace seakeep

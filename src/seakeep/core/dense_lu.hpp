@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include <complex>
+#include <string>
 #include <vector>
 
 namespace seakeep {
@@ -40,5 +41,19 @@ class DenseLu {
 
 extern template class DenseLu<double>;
 extern template class DenseLu<std::complex<double>>;
+
+/// Below this reciprocal condition number a double-precision solve keeps fewer than three
+/// correct digits: the system is numerically singular. Panel systems that are well posed stay
+/// near 1e-3 (measured on the steady Neumann-Kelvin systems); the near-singular ones found were
+/// at 1e-15 to 1e-19 (docs/validation.md, thin ships).
+inline constexpr double numerically_singular_rcond = 1e-13;
+
+/// Throws ConvergenceError (residual() = the reciprocal condition number) when `lu` is
+/// numerically singular, with `what` naming the system in the message.
+template <class Scalar>
+void require_regular(const DenseLu<Scalar>& lu, const std::string& what);
+
+extern template void require_regular(const DenseLu<double>&, const std::string&);
+extern template void require_regular(const DenseLu<std::complex<double>>&, const std::string&);
 
 }  // namespace seakeep

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <numbers>
 #include <ostream>
 
@@ -429,6 +430,11 @@ RankineSolver::MatrixXc RankineSolver::solve_system(const Parity& p, SurfaceCond
   timings.assembly += seconds_since(t0);
   t0 = Clock::now();
   const DenseLu<Complex> lu(std::move(a));
+  {
+    std::ostringstream what;
+    what << "the Rankine system at omega = " << omega << " rad/s (" << lu.size() << " unknowns)";
+    require_regular(lu, what.str());
+  }
   timings.factorization += seconds_since(t0);
   t0 = Clock::now();
   MatrixXc sigma = lu.solve(rhs);

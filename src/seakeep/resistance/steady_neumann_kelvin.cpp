@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <vector>
 
 namespace seakeep::resistance {
@@ -137,6 +138,13 @@ SteadySolution solve_steady_neumann_kelvin(const mesh::PanelMesh& hull, const fr
   t0 = Clock::now();
   const DenseLu<double> lu(std::move(a));
   out.timings.factorization = seconds_since(t0);
+  out.reciprocal_condition = lu.reciprocal_condition();
+  {
+    std::ostringstream what;
+    what << "the steady Neumann-Kelvin system (" << n << " unknowns, U = " << speed << " m/s, grid '"
+         << grid.mesh().name() << "')";
+    require_regular(lu, what.str());
+  }
   t0 = Clock::now();
   const Eigen::VectorXd sigma = lu.solve(b);
   out.timings.solve = seconds_since(t0);

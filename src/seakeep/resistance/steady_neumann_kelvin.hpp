@@ -60,6 +60,7 @@ struct SteadySolution {
   /// rows n..2n-1 their mirror images (PanelMesh::expanded(); equal values, the flow is y-even) [m].
   Eigen::VectorXd elevation;
   std::size_t n_unknowns = 0;    ///< hull + free-surface panels (port half)
+  double reciprocal_condition = 0.0;  ///< of the system matrix, 1-norm estimate (LAPACK gecon) [-]
   SteadyTimings timings;
 };
 
@@ -73,7 +74,8 @@ struct SteadySolution {
 /// @param environment      rho, g
 /// @param reference_point  for the trim moment [m], ship frame
 /// @throws InputError for U <= 0 or not finite, a hull without port/starboard symmetry, or a
-///         grid built with collocation_shift != 1, each naming the value.
+///         grid built with collocation_shift != 1, each naming the value; ConvergenceError when
+///         the system is numerically singular (require_regular).
 [[nodiscard]] SteadySolution solve_steady_neumann_kelvin(const mesh::PanelMesh& hull,
                                                          const freesurface::FreeSurfaceGrid& grid, double speed,
                                                          const Environment& environment = {},

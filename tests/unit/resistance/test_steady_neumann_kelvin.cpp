@@ -6,6 +6,7 @@
 // blocks, the outputs follow from the sources as documented (eta = U phi_x / g, R_w = -F_x with
 // p = rho U phi_x), and bad inputs are refused with their value in the message.
 
+#include "seakeep/core/dense_lu.hpp"
 #include "seakeep/core/error.hpp"
 #include "seakeep/hull/wigley.hpp"
 #include "seakeep/influence/influence_blocks.hpp"
@@ -149,6 +150,27 @@ TEST(SteadyNeumannKelvin, ResistanceScalesLikeTheBeamSquaredForThinHulls) {
   const double r1 = solve_steady_neumann_kelvin(thin, coarse_grid(thin), speed).wave_resistance;
   const double r2 = solve_steady_neumann_kelvin(thinner, coarse_grid(thinner), speed).wave_resistance;
   EXPECT_NEAR(r1 / r2, 4.0, 0.1);
+}
+
+// A grid whose free-surface rows make the system numerically singular (measured: rows refined
+// twice at the waterline, Fr 0.2, 30 panels per length; reciprocal condition 2e-16, resistances
+// off by 10^4, docs/validation.md) is an error, not an answer; the uniform grid is well posed.
+TEST(SteadyNeumannKelvin, NumericallySingularSystemIsAnErrorNotAnAnswer) {
+  const hull::WigleyHull wigley({.name = "standard", .a1 = 0.0, .a2 = 0.0, .alpha = 0.0, .length = length,
+                                 .beam = 0.005 * length, .draft = length / 16});
+  const mesh::PanelMesh hull = mesh::mesh_half_breadth_hull(wigley, {.panels_length = 20, .panels_girth = 4});
+  const double speed = 0.2 * std::sqrt(g * length);
+  freesurface::GridOptions options{.upstream = 0.3, .downstream = 0.5, .side = 0.4, .panels_per_length = 30};
+  const auto uniform = solve_steady_neumann_kelvin(hull, freesurface::FreeSurfaceGrid(freesurface::waterline_of(hull), options), speed);
+  EXPECT_GT(uniform.reciprocal_condition, 1e-6);
+  options.waterline_refinement = 2.0;
+  try {
+    (void)solve_steady_neumann_kelvin(hull, freesurface::FreeSurfaceGrid(freesurface::waterline_of(hull), options), speed);
+    ADD_FAILURE() << "solved a numerically singular system";
+  } catch (const ConvergenceError& e) {
+    EXPECT_LT(e.residual(), numerically_singular_rcond);
+    EXPECT_NE(std::string(e.what()).find("numerically singular"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SteadyNeumannKelvin, RefusesBadInputsNamingTheValue) {
