@@ -19,6 +19,8 @@
 //      [submergence d/L: 0, the Wigley's sheet up to z = 0; > 0, a submerged lens f = (B/2)(1 - xi^2)
 //      (1 - zeta^2) with zeta = (z + d + T/2)/(T/2), from z = -d - T to -d, and no hull run]
 //      [growth,growth_start L,max_spacing L of the outer panels,waterline rows,waterline refinement: 1,0,0,4,1 uniform]
+//      [upstream damping mu_max / k0 U (Rayleigh term - mu U phi_x on the rows ahead of the bow, mu rising as a
+//      quadratic from 0 at the bow to mu_max at the upstream edge; 0: none)]
 
 #include "../frequency/arguments.hpp"
 #include "seakeep/core/dense_lu.hpp"
@@ -54,6 +56,7 @@ int main(int argc, char** argv) {
   const bool differences = argc > 10 && std::string(argv[10]) == "differences";
   const double submergence = argc > 11 ? std::stod(argv[11]) : 0.0;
   const std::vector<double> grading = parse_list(argc > 12 ? argv[12] : "1,0,0,4");
+  const double upstream_damping = argc > 13 ? std::stod(argv[13]) : 0.0;
   const Environment env;
   const double length = 1.0, draft = length / 16.0, beam = b_over_l * length;
   const hull::WigleyHull wigley(
@@ -134,6 +137,16 @@ int main(int argc, char** argv) {
       const double g = env.g, u2 = speed * speed;
       Eigen::MatrixXd a = g * ff.k1[2];
       Eigen::VectorXd rhs = -(g * fc.k1[2]) * sigma_sheet;
+      if (upstream_damping != 0.0) {
+        const double x_bow = waterline.x.back(), reach = extent[0] * length, k0 = g / u2;
+        for (Eigen::Index r = 0; r < nf; ++r) {
+          const double s_up = (points[static_cast<std::size_t>(r)].x() - x_bow) / reach;
+          if (s_up <= 0.0) continue;
+          const double mu = upstream_damping * k0 * speed * std::min(1.0, s_up * s_up);
+          a.row(r) -= mu * speed * ff.k1[0].row(r);
+          rhs(r) += mu * speed * fc.k1[0].row(r).dot(sigma_sheet);
+        }
+      }
       if (!differences) {
         a += u2 * ff.k2[xx];
         rhs -= u2 * fc.k2[xx] * sigma_sheet;

@@ -15,9 +15,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <sstream>
 #include <numbers>
 #include <ostream>
+#include <sstream>
 
 namespace seakeep::frequency {
 
