@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: The seakeep authors
 
-// Forced heave and pitch of Journée III (L = 3 m, hull 50 x 10 half panels) at Fr 0.3 in the time
+// Forced heave and pitch of Journée III (L = 3 m, hull 50 x 10 half panels by default) at Fr 0.3 in the time
 // domain (Neumann-Kelvin, RK4, ramped harmonic motion, Fourier coefficients over the last periods)
 // against the frequency-domain Neumann-Kelvin solver on the same hull mesh (issue 7). Prints one
 // row per (panels per length, steps per period, beach), with N and timings.
 // Run: build/release/bench/forced_motion_convergence [omega',...] [ppl,...] [steps/period,...]
 //      [periods] [beach width,...] [beach strength,...] [extent: upstream,downstream,side] [rk4|heun]
 //      [neumann-kelvin|double-body] (both solvers in that linearization; m_j by the surface fit)
+//      [hull panels along the length] [hull panels around the girth] (default 50 10)
 
 #include "../frequency/arguments.hpp"
 #include "seakeep/baseflow/double_body_flow.hpp"
@@ -39,9 +40,11 @@ int main(int argc, char** argv) {
   const std::vector<double> extent = parse_list(argc > 7 ? argv[7] : "0.8,1.6,1.4");
   const auto scheme = argc > 8 && std::string(argv[8]) == "heun" ? timedomain::Scheme::heun : timedomain::Scheme::rk4;
   const bool double_body = argc > 9 && std::string(argv[9]) == "double-body";
+  const int hull_length = argc > 10 ? std::stoi(argv[10]) : 50;
+  const int hull_girth = argc > 11 ? std::stoi(argv[11]) : 10;
   const Environment env;
   const mesh::PanelMesh hull = mesh::mesh_half_breadth_hull(hull::WigleyHull(*hull::wigley_form("journee-III")),
-                                                            {.panels_length = 50, .panels_girth = 10});
+                                                            {.panels_length = hull_length, .panels_girth = hull_girth});
   const auto hs = hydrostatics::compute_hydrostatics(hull);
   const auto wl = freesurface::waterline_of(hull);
   const double length = wl.x.back() - wl.x.front();
