@@ -34,6 +34,9 @@ constexpr std::size_t xx = 0, xy = 1, yy = 3;
 // Relative tolerance for "the same encounter frequency".
 constexpr double same_frequency = 1e-9;
 
+// A parity's part of a wave's forcing at most this fraction of the other parity's is round-off.
+constexpr double parity_round_off = 1e-12;
+
 // [left | right] column concatenation.
 Eigen::MatrixXd columns(const Eigen::MatrixXd& left, const Eigen::MatrixXd& right) {
   Eigen::MatrixXd m(left.rows(), left.cols() + right.cols());
@@ -484,6 +487,11 @@ std::array<RankineSolver::MatrixXc, 2> RankineSolver::wave_forcing(double omega,
     out[q].topRows(nb) = -0.5 * (dn_port + sign * dn_star);
     out[q].bottomRows(nf) = -0.5 * (fs_port + sign * fs_star);
   }
+  // A wave along x (head or following sea) has no odd part: what the split leaves there is
+  // round-off, which GMRES would otherwise iterate on as long as on a real right-hand side.
+  for (Eigen::Index w = 0; w < nw; ++w)
+    for (std::size_t q = 0; q < 2; ++q)
+      if (out[q].col(w).norm() <= parity_round_off * out[1 - q].col(w).norm()) out[q].col(w).setZero();
   return out;
 }
 

@@ -233,7 +233,11 @@ TEST(RankineSolver, WaveElevationHasTheParityOfEachProblem) {
               1e-12 * e.radiation.col(j).norm())
         << "mode " << j;
   }
-  EXPECT_LT((e.diffraction.col(0).tail(n) - e.diffraction.col(0).head(n)).norm(), 1e-12 * e.diffraction.norm());
+  // A head sea has no odd part at all: its round-off is not solved for (it cost the iterative path
+  // a full right-hand side), so the mirror rows are equal and the lateral forces vanish exactly.
+  EXPECT_EQ((e.diffraction.col(0).tail(n) - e.diffraction.col(0).head(n)).norm(), 0.0);
+  for (int j : {1, 3, 5}) EXPECT_EQ(std::abs(r.excitation[0](j)), 0.0) << "mode " << j;
+  EXPECT_GT(std::abs(r.excitation[0](2)), 0.0);
   // More right-hand sides change only the rounding of the blocked LAPACK solve.
   EXPECT_LT((r.radiation.added_mass - solver.radiation(omega).added_mass).norm(), 1e-10 * r.radiation.added_mass.norm())
       << "waves do not change the radiation solve";
