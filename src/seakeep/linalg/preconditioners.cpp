@@ -265,7 +265,15 @@ IncompleteLutPreconditioner::IncompleteLutPreconditioner(const SparseMatrixXc& s
 
 void IncompleteLutPreconditioner::apply(const MatrixXc& x, MatrixXc& y) const {
   require_rows(x, impl_->n, "IncompleteLutPreconditioner");
-  MatrixXc out = impl_->ilut.solve(x);  // y may alias x
+  // The triangular solves are sequential within a column, so the columns (the right-hand sides
+  // GMRES carries together) go to the threads; each column's arithmetic is the same on any count.
+  MatrixXc out(x.rows(), x.cols());  // y may alias x
+  const auto n_columns = static_cast<std::ptrdiff_t>(x.cols());
+#ifdef SEAKEEP_WITH_OPENMP
+  const bool parallel = n_columns > 1 && impl_->report.factor_nonzeros >= 262144;
+#pragma omp parallel for schedule(dynamic, 1) if (parallel)
+#endif
+  for (std::ptrdiff_t c = 0; c < n_columns; ++c) out.col(c) = impl_->ilut.solve(x.col(c));
   y = std::move(out);
 }
 

@@ -156,6 +156,31 @@ TEST_F(Preconditioned, IncompleteLutCutsTheIterationCount) {
   EXPECT_GT(ilut.factorization().factor_nonzeros, 0);
 }
 
+TEST_F(Preconditioned, IncompleteLutAppliesEachColumnAsAlone) {
+  // Eight uncoupled copies of the test matrix: a factor large enough (> 262 144 entries) that the
+  // columns of a block are solved on several threads. Each must be exactly its own solve, so
+  // results do not depend on how many right-hand sides GMRES carries or on the thread count.
+  constexpr int copies = 8;
+  std::vector<Eigen::Triplet<Complex>> t;
+  for (int c = 0; c < copies; ++c)
+    for (Index k = 0; k < a_->outerSize(); ++k)
+      for (SparseMatrixXc::InnerIterator it(*a_, k); it; ++it) t.emplace_back(c * n + it.row(), c * n + it.col(), it.value());
+  SparseMatrixXc big(copies * n, copies * n);
+  big.setFromTriplets(t.begin(), t.end());
+  const seakeep::linalg::IncompleteLutPreconditioner ilut(big, {.drop_tolerance = 1e-4, .fill_factor = 10});
+  ASSERT_GE(ilut.factorization().factor_nonzeros, 262144) << "the block must take the threaded path";
+  const MatrixXc x = random_block(copies * n, 4, 5);
+  MatrixXc together;
+  ilut.apply(x, together);
+  for (Index c = 0; c < x.cols(); ++c) {
+    MatrixXc alone;
+    ilut.apply(x.col(c), alone);
+    EXPECT_EQ((together.col(c) - alone).cwiseAbs().maxCoeff(), 0.0) << "column " << c;
+  }
+  EXPECT_TRUE(together.allFinite());
+  EXPECT_GT((together - x).norm(), 0.1 * x.norm()) << "M^-1 is not the identity";
+}
+
 TEST_F(Preconditioned, BlockJacobiReducesTheIterationCount) {
   // 50-index sets = one grid row each: M^{-1} solves the x-direction couplings exactly.
   auto sets = seakeep::linalg::BlockJacobi::contiguous_sets(n, 50);
