@@ -35,6 +35,10 @@ void require_square_finite(const SparseMatrixXc& s, const char* who) {
                     who << ": the matrix has a non-finite entry");
 }
 
+// Applies under ~1e6 complex multiply-adds (about a millisecond) stay on one thread: waking the
+// team would cost more than it saves.
+constexpr double threaded_apply_work = 1048576.0;
+
 void require_rows(const MatrixXc& x, Eigen::Index n, const char* who) {
   SEAKEEP_REQUIRE(x.rows() == n, who << ": a block of " << x.rows() << " rows for size " << n);
 }
@@ -153,10 +157,10 @@ void BlockJacobi::apply(const MatrixXc& x, MatrixXc& y) const {
   require_rows(x, p.n, "BlockJacobi");
   MatrixXc out(x.rows(), x.cols());  // y may alias x
   const auto n_blocks = static_cast<std::ptrdiff_t>(p.sets.size());
-  // Each block reads and writes its own rows only. Applies under ~1e6 complex multiply-adds
-  // (about a millisecond) stay on one thread: waking the team would cost more than it saves.
+  // Each block reads and writes its own rows only.
 #ifdef SEAKEEP_WITH_OPENMP
-  const bool parallel = n_blocks > 1 && static_cast<double>(p.lu_entries) * static_cast<double>(x.cols()) >= 1048576.0;
+  const bool parallel =
+      n_blocks > 1 && static_cast<double>(p.lu_entries) * static_cast<double>(x.cols()) >= threaded_apply_work;
 #pragma omp parallel for schedule(dynamic, 4) if (parallel)
 #endif
   for (std::ptrdiff_t k = 0; k < n_blocks; ++k) {
@@ -270,7 +274,8 @@ void IncompleteLutPreconditioner::apply(const MatrixXc& x, MatrixXc& y) const {
   MatrixXc out(x.rows(), x.cols());  // y may alias x
   const auto n_columns = static_cast<std::ptrdiff_t>(x.cols());
 #ifdef SEAKEEP_WITH_OPENMP
-  const bool parallel = n_columns > 1 && impl_->report.factor_nonzeros >= 262144;
+  const bool parallel = n_columns > 1 && static_cast<double>(impl_->report.factor_nonzeros) *
+                                             static_cast<double>(n_columns) >= threaded_apply_work;
 #pragma omp parallel for schedule(dynamic, 1) if (parallel)
 #endif
   for (std::ptrdiff_t c = 0; c < n_columns; ++c) out.col(c) = impl_->ilut.solve(x.col(c));

@@ -157,8 +157,9 @@ TEST_F(Preconditioned, IncompleteLutCutsTheIterationCount) {
 }
 
 TEST_F(Preconditioned, IncompleteLutAppliesEachColumnAsAlone) {
-  // Eight uncoupled copies of the test matrix: a factor large enough (> 262 144 entries) that the
-  // columns of a block are solved on several threads. Each must be exactly its own solve, so
+  // Eight uncoupled copies of the test matrix: a factor large enough (>= 262 144 entries, times 4
+  // columns >= the 2^20 multiply-adds from which an apply is threaded) that the columns of a block
+  // are solved on several threads. Each must be exactly its own solve, so
   // results do not depend on how many right-hand sides GMRES carries or on the thread count.
   constexpr int copies = 8;
   std::vector<Eigen::Triplet<Complex>> t;
