@@ -11,6 +11,7 @@
 ///
 /// Usage: compressed_solver_scaling_sweeps [--fs-ppl 40] [--hull 40x10] [--dense] [--tolerance 1e-6]
 ///          [--preconditioner ilut|near-field|block-jacobi] [--radius 5] [--ilut 1e-3,5] [--leaf 64] [--eta 2] [--restart 300]
+///          [--per-column]
 /// Run each size in its own process so the peak memory is its own (bench/results/compressed_scaling.txt).
 
 #include "seakeep/frequency/compressed_influence.hpp"
@@ -58,11 +59,13 @@ int main(int argc, char** argv) {
   std::string preconditioner = "ilut";
   int hull_length = 40, hull_girth = 10;
   bool with_dense = false;
+  bool shared_space = true;  // --per-column: a GMRES basis per right-hand side
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--fs-ppl" && i + 1 < argc) fs_ppl = std::stod(argv[++i]);
     else if (a == "--hull" && i + 1 < argc) std::sscanf(argv[++i], "%dx%d", &hull_length, &hull_girth);
     else if (a == "--dense") with_dense = true;
+    else if (a == "--per-column") shared_space = false;
     else if (a == "--tolerance" && i + 1 < argc) tolerance = std::stod(argv[++i]);
     else if (a == "--radius" && i + 1 < argc) radius = std::stod(argv[++i]);
     else if (a == "--leaf" && i + 1 < argc) leaf = std::stoul(argv[++i]);
@@ -93,6 +96,7 @@ int main(int argc, char** argv) {
                                          .eta = eta,
                                          .leaf_size = leaf,
                                          .gmres_restart = restart,
+                                         .gmres_shared_space = shared_space,
                                          .preconditioner = preconditioner == "block-jacobi" ? frequency::Preconditioner::block_jacobi
                                                            : preconditioner == "ilut" ? frequency::Preconditioner::near_field_ilut
                                                                                       : frequency::Preconditioner::near_field_lu,

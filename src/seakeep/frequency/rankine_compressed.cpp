@@ -12,6 +12,7 @@
 #include "seakeep/frequency/rankine_solver.hpp"
 #include "seakeep/hmatrix/cluster_tree.hpp"
 #include "seakeep/influence/influence_blocks.hpp"
+#include "seakeep/linalg/block_gmres.hpp"
 #include "seakeep/linalg/gmres.hpp"
 #include "seakeep/linalg/preconditioners.hpp"
 
@@ -170,10 +171,12 @@ RankineSolver::MatrixXc RankineSolver::solve_compressed(const Parity& p,
 
   t0 = Clock::now();
   MatrixXc x;
-  const linalg::GmresReport g = linalg::gmres(a, preconditioner, rhs, x,
-                                              {.tolerance = linear_options_.gmres_tolerance,
-                                               .restart = linear_options_.gmres_restart,
-                                               .max_iterations = linear_options_.gmres_max_iterations});
+  const linalg::GmresOptions gmres_options{.tolerance = linear_options_.gmres_tolerance,
+                                           .restart = linear_options_.gmres_restart,
+                                           .max_iterations = linear_options_.gmres_max_iterations};
+  const linalg::GmresReport g = linear_options_.gmres_shared_space
+                                    ? linalg::block_gmres(a, preconditioner, rhs, x, gmres_options)
+                                    : linalg::gmres(a, preconditioner, rhs, x, gmres_options);
   timings.solves += seconds_since(t0);
   report.iterations = g.max_iterations();
   report.residual = g.max_residual();

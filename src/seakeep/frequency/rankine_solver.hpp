@@ -129,6 +129,10 @@ struct LinearSolverOptions {
   double gmres_tolerance = 1e-8;       ///< relative residual of each right-hand side
   int gmres_restart = 300;  ///< Krylov vectors kept before a restart (memory: restart x N x right-hand sides)
   int gmres_max_iterations = 600;
+  /// Block GMRES (one Krylov space shared by the parity's right-hand sides, linalg/block_gmres.hpp)
+  /// rather than a basis per right-hand side (linalg/gmres.hpp); chosen by measurement
+  /// (docs/theory/fast-solvers.md).
+  bool gmres_shared_space = true;
   Preconditioner preconditioner = Preconditioner::near_field_ilut;
   std::size_t preconditioner_block = 256;  ///< unknowns per block-Jacobi block (a cluster of panels)
   /// near_field_lu keeps the entries whose target lies within this many panel diameters of the

@@ -4,6 +4,7 @@
 #include "seakeep/linalg/gmres.hpp"
 
 #include "seakeep/core/error.hpp"
+#include "seakeep/linalg/krylov_checks.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -31,14 +32,6 @@ struct Column {
   int steps = 0;         // Krylov steps of the current cycle that enter the update
   bool done = false;     // the current cycle has ended for this column
 };
-
-void apply_checked(const LinearOperator& op, const MatrixXc& in, MatrixXc& out, const char* what) {
-  op(in, out);
-  SEAKEEP_REQUIRE(out.rows() == in.rows() && out.cols() == in.cols(),
-                  "gmres: " << what << " returned a " << out.rows() << " x " << out.cols()
-                            << " block for a " << in.rows() << " x " << in.cols() << " input");
-  SEAKEEP_REQUIRE(out.allFinite(), "gmres: " << what << " returned non-finite values");
-}
 
 // One Arnoldi step j for column `col` with w = A M^{-1} v_j: CGS2 against v_0..v_j (two passes
 // keep the basis orthogonal to rounding even when w is nearly in its span, at BLAS-2 speed), then
@@ -111,23 +104,9 @@ double GmresReport::max_residual() const {
 GmresReport gmres(const LinearOperator& a, const LinearOperator& preconditioner, const MatrixXc& b,
                   MatrixXc& x, const GmresOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  SEAKEEP_REQUIRE(static_cast<bool>(a), "gmres: the operator A is empty");
-  SEAKEEP_REQUIRE(std::isfinite(options.tolerance) && options.tolerance > 0.0,
-                  "gmres: tolerance must be finite and > 0, got " << options.tolerance);
-  SEAKEEP_REQUIRE(options.restart >= 1, "gmres: restart must be >= 1, got " << options.restart);
-  SEAKEEP_REQUIRE(options.max_iterations >= 0,
-                  "gmres: max_iterations must be >= 0, got " << options.max_iterations);
-  SEAKEEP_REQUIRE(b.allFinite(), "gmres: the right-hand side has non-finite entries");
+  detail::check_krylov_input(a, b, x, options);
   const Index n = b.rows();
   const Index n_rhs = b.cols();
-  if (x.size() == 0) {
-    x = MatrixXc::Zero(n, n_rhs);
-  } else {
-    SEAKEEP_REQUIRE(x.rows() == n && x.cols() == n_rhs,
-                    "gmres: the initial guess is " << x.rows() << " x " << x.cols()
-                                                   << ", the right-hand side " << n << " x " << n_rhs);
-    SEAKEEP_REQUIRE(x.allFinite(), "gmres: the initial guess has non-finite entries");
-  }
   const bool preconditioned = static_cast<bool>(preconditioner);
   const Index m = options.restart;
 
@@ -160,7 +139,7 @@ GmresReport gmres(const LinearOperator& a, const LinearOperator& preconditioner,
       for (std::size_t q = 0; q < guessed.size(); ++q)
         block.col(static_cast<Index>(q)) = x.col(cols[guessed[q]].index);
       MatrixXc ax;
-      apply_checked(a, block, ax, "the operator A");
+      detail::apply_checked(a, block, ax, "the operator A");
       ++report.block_applications;
       for (std::size_t q = 0; q < guessed.size(); ++q)
         residual.col(static_cast<Index>(guessed[q])) -= ax.col(static_cast<Index>(q));
@@ -207,9 +186,9 @@ GmresReport gmres(const LinearOperator& a, const LinearOperator& preconditioner,
       MatrixXc block(n, width);
       for (Index q = 0; q < width; ++q) block.col(q) = cols[iterating[static_cast<std::size_t>(q)]].v.col(j);
       MatrixXc z;
-      if (preconditioned) apply_checked(preconditioner, block, z, "the preconditioner");
+      if (preconditioned) detail::apply_checked(preconditioner, block, z, "the preconditioner");
       MatrixXc w;
-      apply_checked(a, preconditioned ? z : block, w, "the operator A");
+      detail::apply_checked(a, preconditioned ? z : block, w, "the operator A");
       ++report.block_applications;
 
       // The columns' orthogonalizations are independent; thread them only when there are ~4e6
@@ -247,7 +226,7 @@ GmresReport gmres(const LinearOperator& a, const LinearOperator& preconditioner,
       update.col(q).noalias() = col.v.leftCols(s) * y;
     }
     MatrixXc correction;
-    if (preconditioned) apply_checked(preconditioner, update, correction, "the preconditioner");
+    if (preconditioned) detail::apply_checked(preconditioner, update, correction, "the preconditioner");
     const MatrixXc& dx = preconditioned ? correction : update;
     MatrixXc xs(n, width);
     for (Index q = 0; q < width; ++q) {
@@ -256,7 +235,7 @@ GmresReport gmres(const LinearOperator& a, const LinearOperator& preconditioner,
       xs.col(q) = x.col(c);
     }
     MatrixXc ax;
-    apply_checked(a, xs, ax, "the operator A");
+    detail::apply_checked(a, xs, ax, "the operator A");
     ++report.block_applications;
     for (Index q = 0; q < width; ++q) {
       const std::size_t k = cycle[static_cast<std::size_t>(q)];

@@ -6,6 +6,7 @@
 // and the input checks.
 
 #include "random_block.hpp"
+#include "test_systems.hpp"
 #include "seakeep/linalg/gmres.hpp"
 #include "seakeep/linalg/operators.hpp"
 
@@ -29,25 +30,9 @@ using seakeep::linalg::GmresReport;
 using seakeep::linalg::MatrixXc;
 using Complex = std::complex<double>;
 
-// A = c I + E with E complex Gaussian of entry variance 0.25 / n: the eigenvalues of E fill the
-// disk of radius 0.5 (circular law), so those of A lie in |z - c| <= 0.5 with |c| = sqrt(5), far
-// from 0. GMRES then contracts the residual by about 0.5 / |c| ~ 0.22 per step, and
-// cond(A) <= (|c| + 0.5) / (|c| - 0.5) ~ 1.6 (to the spread of the circular law at finite n).
-MatrixXc well_conditioned(int n, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> normal(0.0, std::sqrt(0.125 / n));
-  MatrixXc a(n, n);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) a(i, j) = Complex(normal(rng), normal(rng));
-  a.diagonal().array() += Complex(2.0, 1.0);
-  return a;
-}
-
+using seakeep::linalg::testing::column_relative_error;
 using seakeep::linalg::testing::random_block;
-
-double column_relative_error(const MatrixXc& x, const MatrixXc& ref, int c) {
-  return (x.col(c) - ref.col(c)).norm() / ref.col(c).norm();
-}
+using seakeep::linalg::testing::well_conditioned;
 
 constexpr int n = 300;
 
