@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: The seakeep authors
 
-// Solve time of unpreconditioned block GMRES (tolerance 1e-10, dense matrix-vector products) on a
+// Solve time of unpreconditioned GMRES, with a basis per column and as block GMRES (tolerance 1e-10, dense matrix-vector products) on a
 // well-conditioned random complex N x N matrix, N = 256..1024, for 1 and 8 right-hand sides, on
 // 1 and 2 OpenMP threads (Eigen's products and the per-column orthogonalisations), against the
 // LAPACK LU factorisation (DenseLu<complex<double>>, OpenBLAS's own threads) of the same matrix
@@ -12,11 +12,12 @@
 //   build/release/bench/bench_gmres --benchmark_min_time=0.01
 //   build/release/bench/bench_gmres --benchmark_filter='Gmres/1024' --benchmark_format=json
 //
-// Counters: iterations = Krylov steps of the slowest column; lu_s = one DenseLu factorisation
+// Counters: iterations = Krylov steps of the slowest column (block steps for BlockGmres); lu_s = one DenseLu factorisation
 // (best of 2); lu_ratio = GMRES solve time over lu_s; lu_solve_ratio = GMRES time over lu_s plus
 // the LU triangular solves for the same right-hand sides.
 
 #include "../threads.hpp"
+#include "seakeep/linalg/block_gmres.hpp"
 #include "seakeep/linalg/gmres.hpp"
 #include "seakeep/linalg/operators.hpp"
 
@@ -84,7 +85,9 @@ std::pair<double, double> lu_seconds(Eigen::Index n, Eigen::Index r) {
   return cache[key] = {factor, solve};
 }
 
-void BM_Gmres(benchmark::State& state) {
+// Solve is linalg::gmres (a basis per column) or linalg::block_gmres (one space for all columns).
+template <auto Solve>
+void BM_Krylov(benchmark::State& state) {
   const Eigen::Index n = state.range(0);
   const Eigen::Index r = state.range(1);
   seakeep::bench::set_threads(static_cast<int>(state.range(2)));
@@ -97,7 +100,7 @@ void BM_Gmres(benchmark::State& state) {
   for (auto _ : state) {
     MatrixXc x;
     const auto t0 = Clock::now();
-    report = seakeep::linalg::gmres(op, {}, b, x, options);
+    report = Solve(op, {}, b, x, options);
     seconds += seconds_since(t0);
     benchmark::DoNotOptimize(x.data());
   }
@@ -128,7 +131,8 @@ void sizes(benchmark::internal::Benchmark* b) {
 
 }  // namespace
 
-BENCHMARK(BM_Gmres)->Apply(sizes);
+BENCHMARK(BM_Krylov<seakeep::linalg::gmres>)->Name("Gmres")->Apply(sizes);
+BENCHMARK(BM_Krylov<seakeep::linalg::block_gmres>)->Name("BlockGmres")->Apply(sizes);
 BENCHMARK(BM_DenseLu)->Arg(256)->Arg(512)->Arg(1024)->ArgName("N")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();
