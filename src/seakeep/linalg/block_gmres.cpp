@@ -3,7 +3,7 @@
 
 #include "seakeep/linalg/block_gmres.hpp"
 
-#include "seakeep/linalg/krylov_checks.hpp"
+#include "seakeep/linalg/krylov_common.hpp"
 
 #include <Eigen/QR>
 
@@ -104,23 +104,7 @@ GmresReport block_gmres(const LinearOperator& a, const LinearOperator& precondit
     live.push_back(c);
     b_norm.push_back(norm);
   }
-  MatrixXc residual(n, static_cast<Index>(live.size()));
-  {
-    std::vector<std::size_t> guessed;
-    for (std::size_t k = 0; k < live.size(); ++k) {
-      residual.col(static_cast<Index>(k)) = b.col(live[k]);
-      if (!x.col(live[k]).isZero(0.0)) guessed.push_back(k);
-    }
-    if (!guessed.empty()) {
-      MatrixXc block(n, static_cast<Index>(guessed.size()));
-      for (std::size_t q = 0; q < guessed.size(); ++q) block.col(static_cast<Index>(q)) = x.col(live[guessed[q]]);
-      MatrixXc ax;
-      detail::apply_checked(a, block, ax, "the operator A");
-      ++report.block_applications;
-      for (std::size_t q = 0; q < guessed.size(); ++q)
-        residual.col(static_cast<Index>(guessed[q])) -= ax.col(static_cast<Index>(q));
-    }
-  }
+  MatrixXc residual = detail::initial_residuals(a, b, x, live, report.block_applications);
 
   std::vector<std::size_t> active(live.size());
   for (std::size_t k = 0; k < live.size(); ++k) active[k] = k;

@@ -4,7 +4,7 @@
 #include "seakeep/linalg/gmres.hpp"
 
 #include "seakeep/core/error.hpp"
-#include "seakeep/linalg/krylov_checks.hpp"
+#include "seakeep/linalg/krylov_common.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -127,24 +127,9 @@ GmresReport gmres(const LinearOperator& a, const LinearOperator& preconditioner,
   }
 
   // residual.col(k) = b - A x for cols[k]; only the columns with a nonzero guess need A.
-  MatrixXc residual(n, static_cast<Index>(cols.size()));
-  {
-    std::vector<std::size_t> guessed;
-    for (std::size_t k = 0; k < cols.size(); ++k) {
-      residual.col(static_cast<Index>(k)) = b.col(cols[k].index);
-      if (!x.col(cols[k].index).isZero(0.0)) guessed.push_back(k);
-    }
-    if (!guessed.empty()) {
-      MatrixXc block(n, static_cast<Index>(guessed.size()));
-      for (std::size_t q = 0; q < guessed.size(); ++q)
-        block.col(static_cast<Index>(q)) = x.col(cols[guessed[q]].index);
-      MatrixXc ax;
-      detail::apply_checked(a, block, ax, "the operator A");
-      ++report.block_applications;
-      for (std::size_t q = 0; q < guessed.size(); ++q)
-        residual.col(static_cast<Index>(guessed[q])) -= ax.col(static_cast<Index>(q));
-    }
-  }
+  std::vector<Index> indices;
+  for (const Column& col : cols) indices.push_back(col.index);
+  MatrixXc residual = detail::initial_residuals(a, b, x, indices, report.block_applications);
 
   // Indices into cols (and residual) of the columns still being solved.
   std::vector<std::size_t> active(cols.size());

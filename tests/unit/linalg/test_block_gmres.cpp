@@ -2,8 +2,8 @@
 // SPDX-FileCopyrightText: The seakeep authors
 
 // Block GMRES (one Krylov space for all right-hand sides) on dense complex systems against
-// LAPACK's LU: accuracy for 1, 3 and 8 right-hand sides, restarts, reported non-convergence, zero
-// and linearly dependent columns, and the point of it: slow modes shared by the right-hand sides
+// LAPACK's LU: accuracy for 1, 3 and 8 right-hand sides, zero and linearly dependent columns
+// (restarts and reported non-convergence: test_gmres.cpp, for both solvers), and the point of it: slow modes shared by the right-hand sides
 // are found once, in fewer steps than with a basis per column (linalg/gmres.hpp).
 
 #include "random_block.hpp"
@@ -72,53 +72,6 @@ TEST_P(BlockGmresDense, AgreesWithDenseLu) {
 }
 
 INSTANTIATE_TEST_SUITE_P(RightHandSides, BlockGmresDense, ::testing::Values(1, 3, 8));
-
-TEST(BlockGmres, RestartConvergesToTheSameSolution) {
-  MatrixXc a = well_conditioned(n, 3);
-  a.diagonal().array() -= Complex(1.4, 0.6);  // c = 0.6 + 0.4i: contraction ~0.7 per step
-  const MatrixXc b = random_block(n, 2, 5);
-  const MatrixXc reference = seakeep::DenseLu<Complex>(a).solve(b);
-  const auto op = seakeep::linalg::dense_operator(a);
-  GmresOptions full;
-  full.tolerance = 1e-11;
-  full.restart = 200;
-  full.max_iterations = 1000;
-  GmresOptions short_restart = full;
-  short_restart.restart = 4;
-  MatrixXc x_full, x_short;
-  const GmresReport r_full = seakeep::linalg::block_gmres(op, {}, b, x_full, full);
-  const GmresReport r_short = seakeep::linalg::block_gmres(op, {}, b, x_short, short_restart);
-  EXPECT_TRUE(r_full.converged());
-  EXPECT_TRUE(r_short.converged());
-  EXPECT_GT(r_short.max_iterations(), r_full.max_iterations());
-  EXPECT_GT(r_short.max_iterations(), 2 * short_restart.restart);  // several cycles
-  // cond(A) ~ 6: forward error <= 6e-11, so 1e-9 against LU with margin.
-  for (int c = 0; c < 2; ++c) {
-    EXPECT_LT(column_relative_error(x_full, reference, c), 1e-9);
-    EXPECT_LT(column_relative_error(x_short, reference, c), 1e-9);
-  }
-}
-
-TEST(BlockGmres, ReportsNonConvergenceWithoutThrowing) {
-  const MatrixXc a = well_conditioned(n, 7);
-  const MatrixXc b = random_block(n, 3, 1);
-  GmresOptions options;
-  options.tolerance = 1e-12;
-  options.max_iterations = 3;
-  MatrixXc x;
-  GmresReport report;
-  ASSERT_NO_THROW(report = seakeep::linalg::block_gmres(seakeep::linalg::dense_operator(a), {}, b, x, options));
-  EXPECT_FALSE(report.converged());
-  for (const auto& c : report.columns) {
-    EXPECT_FALSE(c.converged);
-    EXPECT_EQ(c.iterations, 3);
-    // Three steps leave ~1e-2 for one column (0.22^3); sharing the space helps a little: still
-    // far above 1e-12 and below 1 (progress made).
-    EXPECT_GT(c.relative_residual, 1e-6);
-    EXPECT_LT(c.relative_residual, 0.1);
-  }
-  EXPECT_TRUE(x.allFinite());
-}
 
 TEST(BlockGmres, ZeroAndLinearlyDependentColumns) {
   const MatrixXc a = well_conditioned(n, 7);

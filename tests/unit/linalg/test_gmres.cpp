@@ -7,6 +7,7 @@
 
 #include "random_block.hpp"
 #include "test_systems.hpp"
+#include "seakeep/linalg/block_gmres.hpp"
 #include "seakeep/linalg/gmres.hpp"
 #include "seakeep/linalg/operators.hpp"
 
@@ -71,9 +72,19 @@ TEST_P(GmresDense, AgreesWithDenseLu) {
 
 INSTANTIATE_TEST_SUITE_P(RightHandSides, GmresDense, ::testing::Values(1, 3, 8));
 
+// Both solvers (a basis per column, linalg/gmres.hpp, and one block space, linalg/block_gmres.hpp)
+// keep the same contract for restarts and for reporting non-convergence.
+using Solver = GmresReport (*)(const seakeep::linalg::LinearOperator&, const seakeep::linalg::LinearOperator&,
+                               const MatrixXc&, MatrixXc&, const GmresOptions&);
+struct NamedSolver {
+  const char* name;
+  Solver solve;
+};
+class BothSolvers : public ::testing::TestWithParam<NamedSolver> {};
+
 // A harder matrix for restarts: eigenvalues in |z - c| <= 0.5 with |c| = 0.6 (contraction ~0.8
 // per step for full GMRES), so restarting every 5 steps slows convergence but still converges.
-TEST(Gmres, RestartConvergesToTheSameSolution) {
+TEST_P(BothSolvers, RestartConvergesToTheSameSolution) {
   MatrixXc a = well_conditioned(n, 3);
   a.diagonal().array() -= Complex(1.4, 0.6);  // shift c = 2 + i to c = 0.6 + 0.4i
   const MatrixXc b = random_block(n, 2, 5);
@@ -86,8 +97,8 @@ TEST(Gmres, RestartConvergesToTheSameSolution) {
   GmresOptions short_restart = full;
   short_restart.restart = 5;
   MatrixXc x_full, x_short;
-  const GmresReport r_full = seakeep::linalg::gmres(op, {}, b, x_full, full);
-  const GmresReport r_short = seakeep::linalg::gmres(op, {}, b, x_short, short_restart);
+  const GmresReport r_full = GetParam().solve(op, {}, b, x_full, full);
+  const GmresReport r_short = GetParam().solve(op, {}, b, x_short, short_restart);
   EXPECT_TRUE(r_full.converged());
   EXPECT_TRUE(r_short.converged());
   // Restarted GMRES(5) loses the superlinear convergence of full GMRES: more steps.
@@ -99,12 +110,11 @@ TEST(Gmres, RestartConvergesToTheSameSolution) {
     EXPECT_LT(column_relative_error(x_full, reference, c), 1e-9);
     EXPECT_LT(column_relative_error(x_short, reference, c), 1e-9);
   }
-  std::cout << "restart 200: " << r_full.max_iterations() << " iterations; restart 5: "
-            << r_short.max_iterations() << " iterations, " << r_short.block_applications
-            << " block applications\n";
+  std::cout << GetParam().name << ": restart 200: " << r_full.max_iterations() << " iterations; restart 5: "
+            << r_short.max_iterations() << " iterations, " << r_short.block_applications << " block applications\n";
 }
 
-TEST(Gmres, ReportsNonConvergenceWithoutThrowing) {
+TEST_P(BothSolvers, ReportsNonConvergenceWithoutThrowing) {
   const MatrixXc a = well_conditioned(n, 7);
   const MatrixXc b = random_block(n, 3, 1);
   GmresOptions options;
@@ -112,18 +122,24 @@ TEST(Gmres, ReportsNonConvergenceWithoutThrowing) {
   options.max_iterations = 3;
   MatrixXc x;
   GmresReport report;
-  ASSERT_NO_THROW(report = seakeep::linalg::gmres(seakeep::linalg::dense_operator(a), {}, b, x, options));
+  ASSERT_NO_THROW(report = GetParam().solve(seakeep::linalg::dense_operator(a), {}, b, x, options));
   EXPECT_FALSE(report.converged());
   for (const auto& c : report.columns) {
     EXPECT_FALSE(c.converged);
     EXPECT_EQ(c.iterations, 3);
-    // Three steps at contraction ~0.22 leave ~1e-2: far above 1e-12, and below 1 (progress made).
+    // Three steps at contraction ~0.22 leave ~1e-2 (the block space helps a little): far above
+    // 1e-12, and below 1 (progress made).
     EXPECT_GT(c.relative_residual, 1e-6);
     EXPECT_LT(c.relative_residual, 0.1);
   }
   EXPECT_GT(report.max_residual(), options.tolerance);
   EXPECT_TRUE(x.allFinite());
 }
+
+INSTANTIATE_TEST_SUITE_P(Krylov, BothSolvers,
+                         ::testing::Values(NamedSolver{"PerColumn", &seakeep::linalg::gmres},
+                                           NamedSolver{"Block", &seakeep::linalg::block_gmres}),
+                         [](const ::testing::TestParamInfo<NamedSolver>& p) { return std::string(p.param.name); });
 
 TEST(Gmres, ZeroColumnAndExactGuess) {
   const MatrixXc a = well_conditioned(n, 7);

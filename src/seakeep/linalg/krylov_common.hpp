@@ -2,12 +2,14 @@
 // SPDX-FileCopyrightText: The seakeep authors
 
 /// @file
-/// The input checks and the checked operator application shared by the Krylov solvers
-/// (gmres.hpp, block_gmres.hpp). Internal to linalg.
+/// What the Krylov solvers share: the input checks, the checked operator application and the
+/// initial residuals (gmres.hpp, block_gmres.hpp). Internal to linalg.
 
 #pragma once
 
 #include "seakeep/linalg/gmres.hpp"
+
+#include <vector>
 
 namespace seakeep::linalg::detail {
 
@@ -17,5 +19,10 @@ void check_krylov_input(const LinearOperator& a, const MatrixXc& b, MatrixXc& x,
 
 /// out = op(in); throws InputError when op returns a block of the wrong size or non-finite values.
 void apply_checked(const LinearOperator& op, const MatrixXc& in, MatrixXc& out, const char* what);
+
+/// residual.col(k) = b.col(columns[k]) - A x.col(columns[k]), applying A once to the columns whose
+/// guess is not zero (counted in `applications`).
+[[nodiscard]] MatrixXc initial_residuals(const LinearOperator& a, const MatrixXc& b, const MatrixXc& x,
+                                         const std::vector<Eigen::Index>& columns, int& applications);
 
 }  // namespace seakeep::linalg::detail

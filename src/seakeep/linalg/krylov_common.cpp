@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: The seakeep authors
 
-#include "seakeep/linalg/krylov_checks.hpp"
+#include "seakeep/linalg/krylov_common.hpp"
 
 #include "seakeep/core/error.hpp"
 
 #include <cmath>
+#include <cstddef>
 
 namespace seakeep::linalg::detail {
 
@@ -33,6 +34,26 @@ void apply_checked(const LinearOperator& op, const MatrixXc& in, MatrixXc& out, 
                   "gmres: " << what << " returned a " << out.rows() << " x " << out.cols()
                             << " block for a " << in.rows() << " x " << in.cols() << " input");
   SEAKEEP_REQUIRE(out.allFinite(), "gmres: " << what << " returned non-finite values");
+}
+
+MatrixXc initial_residuals(const LinearOperator& a, const MatrixXc& b, const MatrixXc& x,
+                           const std::vector<Eigen::Index>& columns, int& applications) {
+  using Eigen::Index;
+  MatrixXc residual(b.rows(), static_cast<Index>(columns.size()));
+  std::vector<std::size_t> guessed;
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    residual.col(static_cast<Index>(k)) = b.col(columns[k]);
+    if (!x.col(columns[k]).isZero(0.0)) guessed.push_back(k);
+  }
+  if (guessed.empty()) return residual;
+  MatrixXc block(b.rows(), static_cast<Index>(guessed.size()));
+  for (std::size_t q = 0; q < guessed.size(); ++q) block.col(static_cast<Index>(q)) = x.col(columns[guessed[q]]);
+  MatrixXc ax;
+  apply_checked(a, block, ax, "the operator A");
+  ++applications;
+  for (std::size_t q = 0; q < guessed.size(); ++q)
+    residual.col(static_cast<Index>(guessed[q])) -= ax.col(static_cast<Index>(q));
+  return residual;
 }
 
 }  // namespace seakeep::linalg::detail
