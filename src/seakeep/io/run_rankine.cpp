@@ -417,7 +417,13 @@ toml::table linear_solver_report(const SpeedSolution& s) {
                 {"dense_units", static_cast<int64_t>(s.dense_units)},
                 {"compressed_units", static_cast<int64_t>(s.compressed_units)},
                 {"influence_memory_mb", static_cast<double>(s.max_influence_bytes) / 1e6}};
-  if (!s.gmres.empty()) t.insert("gmres", s.gmres);
+  if (!s.gmres.empty()) {
+    // The case file keeps the library's default Krylov solver; the iterations are its steps.
+    t.insert("gmres_krylov_space", frequency::LinearSolverOptions{}.gmres_shared_space
+                                       ? "one per parity, shared by its right-hand sides (block GMRES)"
+                                       : "one per right-hand side");
+    t.insert("gmres", s.gmres);
+  }
   return t;
 }
 

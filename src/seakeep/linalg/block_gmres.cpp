@@ -12,7 +12,6 @@
 #include <cmath>
 #include <complex>
 #include <cstddef>
-#include <limits>
 #include <vector>
 
 namespace seakeep::linalg {
