@@ -84,6 +84,8 @@ GmresReport block_gmres(const LinearOperator& a, const LinearOperator& precondit
                         MatrixXc& x, const GmresOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   detail::check_krylov_input(a, b, x, options);
+  // No room for even two blocks of directions in C^n: one basis per column.
+  if (2 * b.cols() > b.rows()) return gmres(a, preconditioner, b, x, options);
   const Index n = b.rows();
   const bool preconditioned = static_cast<bool>(preconditioner);
   const Index m = options.restart;
@@ -125,7 +127,8 @@ GmresReport block_gmres(const LinearOperator& a, const LinearOperator& precondit
     }
     if (cycle.empty()) break;
     const auto p = static_cast<Index>(cycle.size());
-    const Index steps_max = std::min<Index>(m, budget);
+    // The block space cannot outgrow C^n: (steps + 1) p <= n (>= 1 step since 2 p <= n).
+    const Index steps_max = std::min<Index>({m, budget, n / p - 1});
 
     // R = V_0 S: the block Krylov space starts from the residuals' span.
     MatrixXc r0(n, p);

@@ -27,7 +27,8 @@ namespace seakeep::linalg {
 /// ends when every column's residual estimate reaches the tolerance, after `restart` block steps,
 /// or when the iteration budget is spent; the true residuals are then evaluated and the columns
 /// still above the tolerance start the next cycle together. Every column of a cycle is credited
-/// with its block steps.
+/// with its block steps. A cycle holds at most n / p - 1 block steps (the space cannot outgrow
+/// C^n); with more than n / 2 right-hand sides, `gmres` solves them.
 GmresReport block_gmres(const LinearOperator& a, const LinearOperator& preconditioner, const MatrixXc& b,
                         MatrixXc& x, const GmresOptions& options = {});
 

@@ -139,6 +139,20 @@ TEST(BlockGmres, FindsSharedSlowModesInFewerStepsThanOneBasisPerColumn) {
             << ", steps per column " << columns.max_iterations() << "\n";
 }
 
+// Small systems: the block space would outgrow C^n. n = 12 with 4 columns holds at most 2 block
+// steps per cycle (restarts); n = 6 with 4 columns goes to the per-column solver.
+TEST(BlockGmres, SmallSystemsWithManyColumns) {
+  for (const int size : {12, 6}) {
+    const MatrixXc a = well_conditioned(size, 5);
+    const MatrixXc b = random_block(size, 4, 7);
+    MatrixXc x;
+    const GmresReport report = seakeep::linalg::block_gmres(seakeep::linalg::dense_operator(a), {}, b, x, {});
+    EXPECT_TRUE(report.converged()) << "n = " << size;
+    const MatrixXc exact = seakeep::DenseLu<Complex>(a).solve(b);
+    for (int c = 0; c < 4; ++c) EXPECT_LT(column_relative_error(x, exact, c), 1e-7) << "n = " << size;
+  }
+}
+
 TEST(BlockGmres, RejectsBadInput) {
   const MatrixXc a = well_conditioned(20, 1);
   const auto op = seakeep::linalg::dense_operator(a);
