@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 
 #include <cmath>
@@ -137,6 +138,24 @@ TEST(BlockGmres, FindsSharedSlowModesInFewerStepsThanOneBasisPerColumn) {
   EXPECT_LT(2 * block.max_iterations(), columns.max_iterations());
   std::cout << "slow modes " << k << ", " << p << " columns: block steps " << block.max_iterations()
             << ", steps per column " << columns.max_iterations() << "\n";
+}
+
+// An eigenvector of A as one column: A v is already in the space after the first step, so that
+// column's new direction vanishes (a partial breakdown) while the other goes on. The arbitrary
+// direction the QR gives there must be made orthogonal to the basis.
+TEST(BlockGmres, AnEigenvectorColumnBreaksDownAlone) {
+  const MatrixXc a = well_conditioned(n, 7);
+  const Eigen::ComplexEigenSolver<MatrixXc> eigen(a);
+  MatrixXc b = random_block(n, 2, 13);
+  b.col(0) = eigen.eigenvectors().col(0);
+  MatrixXc x;
+  GmresOptions options;
+  options.tolerance = 1e-12;
+  const GmresReport report = seakeep::linalg::block_gmres(seakeep::linalg::dense_operator(a), {}, b, x, options);
+  EXPECT_TRUE(report.converged());
+  const MatrixXc exact = seakeep::DenseLu<Complex>(a).solve(b);
+  // cond(A) ~ 1.6: forward error ~2e-12 at 1e-12.
+  for (int c = 0; c < 2; ++c) EXPECT_LT(column_relative_error(x, exact, c), 1e-9) << "column " << c;
 }
 
 // Small systems: the block space would outgrow C^n. n = 12 with 4 columns holds at most 2 block
