@@ -41,7 +41,7 @@ using Clock = std::chrono::steady_clock;
 
 // (2 + i) I + E, E complex Gaussian of entry variance 0.25 / N: eigenvalues in |z - 2 - i| <= 0.5
 // (circular law), GMRES contracts ~0.22 per step independently of N (the test matrix of
-// tests/unit/linalg/test_gmres.cpp).
+// tests/unit/linalg/test_systems.hpp).
 MatrixXc well_conditioned(Eigen::Index n) {
   std::mt19937_64 rng(7);
   std::normal_distribution<double> normal(0.0, std::sqrt(0.125 / static_cast<double>(n)));

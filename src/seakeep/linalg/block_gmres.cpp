@@ -21,28 +21,6 @@ namespace {
 using Complex = std::complex<double>;
 using Eigen::Index;
 
-// A Givens rotation of rows (row, row + 1): [c s; -conj(s) c], c real (as gmres.cpp).
-struct Rotation {
-  Index row;
-  double c;
-  Complex s;
-
-  template <typename Column>
-  void apply(Column&& v) const {
-    const Complex a = v(row), b = v(row + 1);
-    v(row) = c * a + s * b;
-    v(row + 1) = -std::conj(s) * a + c * b;
-  }
-};
-
-// The rotation that zeroes b in (a, b).
-Rotation rotation_zeroing(Index row, Complex a, Complex b) {
-  const double t = std::hypot(std::abs(a), std::abs(b));
-  if (t == 0.0) return {row, 1.0, 0.0};
-  if (std::abs(a) == 0.0) return {row, 0.0, std::conj(b) / std::abs(b)};
-  return {row, std::abs(a) / t, (a / std::abs(a)) * std::conj(b) / t};
-}
-
 // Orthonormal basis q (n x p) and upper-triangular r (p x p) with w = q r, q orthogonal to
 // `basis` as well. A direction in which w is (nearly) rank deficient gets an arbitrary unit
 // vector from the Householder QR; it is made orthogonal to the basis by a second pass whose
@@ -143,7 +121,7 @@ GmresReport block_gmres(const LinearOperator& a, const LinearOperator& precondit
       orthonormalize(r0, v.leftCols(0), none, v.leftCols(p), s);
       g.topRows(p) = s;
     }
-    std::vector<Rotation> rotations;
+    std::vector<detail::GivensRotation> rotations;
     Index steps = 0;
     for (Index j = 0; j < steps_max; ++j) {
       if (j == capacity) {
@@ -175,12 +153,12 @@ GmresReport block_gmres(const LinearOperator& a, const LinearOperator& precondit
       // rotations per column from the bottom of its band up.
       for (Index c = 0; c < p; ++c) {
         auto col = h.col(j * p + c);
-        for (const Rotation& rot : rotations) rot.apply(col);
+        for (const detail::GivensRotation& rot : rotations) rot.apply(col);
       }
       for (Index c = 0; c < p; ++c) {
         const Index k = j * p + c;
         for (Index i = k + p; i > k; --i) {
-          const Rotation rot = rotation_zeroing(i - 1, h(i - 1, k), h(i, k));
+          const detail::GivensRotation rot = detail::givens_zeroing(i - 1, h(i - 1, k), h(i, k));
           for (Index cc = c; cc < p; ++cc) rot.apply(h.col(j * p + cc));
           for (Index q = 0; q < p; ++q) rot.apply(g.col(q));
           h(i, k) = 0.0;
@@ -206,19 +184,9 @@ GmresReport block_gmres(const LinearOperator& a, const LinearOperator& precondit
     MatrixXc correction;
     if (preconditioned) detail::apply_checked(preconditioner, update, correction, "the preconditioner");
     const MatrixXc& dx = preconditioned ? correction : update;
-    MatrixXc xs(n, p);
-    for (Index q = 0; q < p; ++q) {
-      const Index c = live[cycle[static_cast<std::size_t>(q)]];
-      x.col(c) += dx.col(q);
-      xs.col(q) = x.col(c);
-    }
-    MatrixXc ax;
-    detail::apply_checked(a, xs, ax, "the operator A");
-    ++report.block_applications;
-    for (Index q = 0; q < p; ++q) {
-      const std::size_t k = cycle[static_cast<std::size_t>(q)];
-      residual.col(static_cast<Index>(k)) = b.col(live[k]) - ax.col(q);
-    }
+    std::vector<Index> x_columns;
+    for (const std::size_t k : cycle) x_columns.push_back(live[k]);
+    detail::update_and_refresh(a, b, dx, x_columns, cycle, x, residual, report.block_applications);
     active = std::move(cycle);
   }
 

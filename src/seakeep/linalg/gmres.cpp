@@ -53,31 +53,21 @@ double arnoldi_step(Column& col, Index j, Eigen::Ref<Eigen::VectorXcd> w) {
   const bool breakdown = !(h_next > 8.0 * std::numeric_limits<double>::epsilon() * w_norm0);
   if (!breakdown) col.v.col(j + 1) = w / h_next;
 
-  for (Index i = 0; i < j; ++i) {
-    const Complex hi = col.h(i, j);
-    const Complex hi1 = col.h(i + 1, j);
-    col.h(i, j) = col.c(i) * hi + col.s(i) * hi1;
-    col.h(i + 1, j) = -std::conj(col.s(i)) * hi + col.c(i) * hi1;
-  }
-  // Complex Givens rotation G = [c s; -conj(s) c], c real, zeroing h(j+1, j):
-  // c = |a|/t, s = (a/|a|) conj(b)/t with t = sqrt(|a|^2 + |b|^2).
+  for (Index i = 0; i < j; ++i) detail::GivensRotation{i, col.c(i), col.s(i)}.apply(col.h.col(j));
   const Complex a = col.h(j, j);
   const Complex b = col.h(j + 1, j);
-  const double t = std::hypot(std::abs(a), std::abs(b));
-  if (t == 0.0) {
+  if (std::abs(a) == 0.0 && std::abs(b) == 0.0) {
     // A M^{-1} is singular on the Krylov space: keep the steps before this one.
     col.steps = static_cast<int>(j);
     col.done = true;
     return std::abs(col.g(j));
   }
-  const Complex phase = std::abs(a) == 0.0 ? Complex(1.0) : a / std::abs(a);
-  col.c(j) = std::abs(a) / t;
-  col.s(j) = phase * std::conj(b) / t;
-  col.h(j, j) = phase * t;
+  const detail::GivensRotation rot = detail::givens_zeroing(j, a, b);
+  col.c(j) = rot.c;
+  col.s(j) = rot.s;
+  rot.apply(col.h.col(j));
   col.h(j + 1, j) = 0.0;
-  const Complex gj = col.g(j);
-  col.g(j) = col.c(j) * gj;
-  col.g(j + 1) = -std::conj(col.s(j)) * gj;
+  rot.apply(col.g);  // g(j + 1) was 0
   col.steps = static_cast<int>(j + 1);
   if (breakdown) col.done = true;
   return std::abs(col.g(j + 1));
@@ -213,19 +203,9 @@ GmresReport gmres(const LinearOperator& a, const LinearOperator& preconditioner,
     MatrixXc correction;
     if (preconditioned) detail::apply_checked(preconditioner, update, correction, "the preconditioner");
     const MatrixXc& dx = preconditioned ? correction : update;
-    MatrixXc xs(n, width);
-    for (Index q = 0; q < width; ++q) {
-      const Index c = cols[cycle[static_cast<std::size_t>(q)]].index;
-      x.col(c) += dx.col(q);
-      xs.col(q) = x.col(c);
-    }
-    MatrixXc ax;
-    detail::apply_checked(a, xs, ax, "the operator A");
-    ++report.block_applications;
-    for (Index q = 0; q < width; ++q) {
-      const std::size_t k = cycle[static_cast<std::size_t>(q)];
-      residual.col(static_cast<Index>(k)) = b.col(cols[k].index) - ax.col(q);
-    }
+    std::vector<Index> x_columns;
+    for (const std::size_t k : cycle) x_columns.push_back(cols[k].index);
+    detail::update_and_refresh(a, b, dx, x_columns, cycle, x, residual, report.block_applications);
     active = std::move(cycle);
   }
 

@@ -56,4 +56,29 @@ MatrixXc initial_residuals(const LinearOperator& a, const MatrixXc& b, const Mat
   return residual;
 }
 
+GivensRotation givens_zeroing(Eigen::Index row, std::complex<double> a, std::complex<double> b) {
+  const double t = std::hypot(std::abs(a), std::abs(b));
+  if (t == 0.0) return {row, 1.0, 0.0};
+  const std::complex<double> phase = std::abs(a) == 0.0 ? std::complex<double>(1.0) : a / std::abs(a);
+  return {row, std::abs(a) / t, phase * std::conj(b) / t};
+}
+
+void update_and_refresh(const LinearOperator& a, const MatrixXc& b, const MatrixXc& dx,
+                        const std::vector<Eigen::Index>& x_columns, const std::vector<std::size_t>& residual_columns,
+                        MatrixXc& x, MatrixXc& residual, int& applications) {
+  using Eigen::Index;
+  MatrixXc xs(x.rows(), dx.cols());
+  for (Index q = 0; q < dx.cols(); ++q) {
+    const Index c = x_columns[static_cast<std::size_t>(q)];
+    x.col(c) += dx.col(q);
+    xs.col(q) = x.col(c);
+  }
+  MatrixXc ax;
+  apply_checked(a, xs, ax, "the operator A");
+  ++applications;
+  for (Index q = 0; q < dx.cols(); ++q)
+    residual.col(static_cast<Index>(residual_columns[static_cast<std::size_t>(q)])) =
+        b.col(x_columns[static_cast<std::size_t>(q)]) - ax.col(q);
+}
+
 }  // namespace seakeep::linalg::detail
