@@ -59,13 +59,17 @@ int main(int argc, char** argv) {
   std::string preconditioner = "ilut";
   int hull_length = 40, hull_girth = 10;
   bool with_dense = false;
-  bool shared_space = true;  // --per-column: a GMRES basis per right-hand side
+  double coarse_ppl = 0.0;   // --coarse-ppl: a coarse level of cells L / P wide
+  bool shared_space = true;
+  bool tail = true;          // --no-tail: the near field without its far-field tail  // --per-column: a GMRES basis per right-hand side
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--fs-ppl" && i + 1 < argc) fs_ppl = std::stod(argv[++i]);
     else if (a == "--hull" && i + 1 < argc) std::sscanf(argv[++i], "%dx%d", &hull_length, &hull_girth);
     else if (a == "--dense") with_dense = true;
     else if (a == "--per-column") shared_space = false;
+    else if (a == "--no-tail") tail = false;
+    else if (a == "--coarse-ppl" && i + 1 < argc) coarse_ppl = std::stod(argv[++i]);
     else if (a == "--tolerance" && i + 1 < argc) tolerance = std::stod(argv[++i]);
     else if (a == "--radius" && i + 1 < argc) radius = std::stod(argv[++i]);
     else if (a == "--leaf" && i + 1 < argc) leaf = std::stoul(argv[++i]);
@@ -102,7 +106,9 @@ int main(int argc, char** argv) {
                                                                                       : frequency::Preconditioner::near_field_lu,
                                          .near_field_radius = radius,
                                          .ilut_drop_tolerance = drop,
-                                         .ilut_fill_factor = fill});
+                                         .ilut_fill_factor = fill,
+                                         .near_field_tail = tail,
+                                         .coarse_spacing = coarse_ppl > 0.0 ? length / coarse_ppl : 0.0});
   const double build = seconds_since(t0);
   t0 = Clock::now();
   const frequency::FrequencyResult r = solver.solve(omega, waves);

@@ -4,8 +4,9 @@
 /// @file
 /// The compressed path of RankineSolver (LinearSolverKind::compressed): the influence blocks as
 /// hierarchical matrices, the system applied matrix-free as the same linear combination of
-/// blocks as RankineSolver::system() builds densely, and GMRES preconditioned by the exact
-/// diagonal blocks of clusters of panels (block Jacobi). docs/theory/fast-solvers.md.
+/// blocks as RankineSolver::system() builds densely, and block GMRES preconditioned by the
+/// factored near field (with the far-field tail of its second-derivative blocks), optionally under
+/// a Galerkin coarse level, or by block Jacobi. docs/theory/fast-solvers.md.
 
 #include "seakeep/core/error.hpp"
 #include "seakeep/frequency/compressed_influence.hpp"
@@ -15,6 +16,10 @@
 #include "seakeep/linalg/block_gmres.hpp"
 #include "seakeep/linalg/gmres.hpp"
 #include "seakeep/linalg/preconditioners.hpp"
+#include "seakeep/linalg/two_level.hpp"
+
+#include <cmath>
+#include <map>
 
 #include <chrono>
 #include <sstream>
@@ -72,6 +77,48 @@ void RankineSolver::build_compressed(const mesh::PanelMesh& hull, const freesurf
     collect_near_field();
   else
     collect_groups();
+  SEAKEEP_REQUIRE(std::isfinite(o.coarse_spacing) && o.coarse_spacing >= 0.0,
+                  "coarse_spacing must be >= 0 [m] (0: no coarse level), got " << o.coarse_spacing);
+  if (o.coarse_spacing > 0.0) aggregate_unknowns(o.coarse_spacing);
+}
+
+void RankineSolver::aggregate_unknowns(double spacing) {
+  // Hull panels stay single (the body condition's rows); free-surface panels go to the square
+  // cell of the (x, y) lattice of the given spacing that holds their centre.
+  const std::vector<hmatrix::Box> boxes = compressed_->column_boxes();
+  aggregate_.assign(boxes.size(), -1);
+  Index next = 0;
+  for (std::size_t j = 0; j < n_hull_; ++j) aggregate_[j] = next++;
+  std::map<std::pair<long, long>, Index> cells;
+  for (std::size_t j = n_hull_; j < boxes.size(); ++j) {
+    const Vec3 c = boxes[j].center();
+    const std::pair<long, long> key{std::lround(std::floor(c.x() / spacing)), std::lround(std::floor(c.y() / spacing))};
+    const auto [it, added] = cells.emplace(key, next);
+    if (added) ++next;
+    aggregate_[j] = it->second;
+  }
+  n_aggregates_ = next;
+}
+
+RankineSolver::MatrixXc RankineSolver::coarse_product(const Parity& p,
+                                                      const Eigen::Matrix<Complex, Eigen::Dynamic, 7>& coefficient,
+                                                      std::span<const int> used, std::span<const Quantity> which) const {
+  const auto nb = static_cast<Index>(n_hull_);
+  const auto nf = static_cast<Index>(n_fs_);
+  MatrixXc ap(nb + nf, n_aggregates_);
+  std::vector<Eigen::MatrixXd> k;
+  const std::array<int, 1> kn{compressed_->hull_component(p.index, Quantity::normal_velocity)};
+  compressed_->hull_matrix().multiply_aggregated(aggregate_, n_aggregates_, kn, k);
+  ap.topRows(nb) = k[0].cast<Complex>();
+  ap.bottomRows(nf).setZero();
+  // One component at a time: each is n_points x aggregates of doubles.
+  for (std::size_t u = 0; u < used.size(); ++u) {
+    const std::array<int, 1> component{compressed_->surface_component(p.index, which[u])};
+    compressed_->surface_matrix().multiply_aggregated(aggregate_, n_aggregates_, component, k);
+    for (Index r = 0; r < nf; ++r)
+      ap.row(nb + r) += coefficient(r, used[u]) * k[0].row(static_cast<Index>(row_point_[static_cast<std::size_t>(r)]));
+  }
+  return ap;
 }
 
 void RankineSolver::collect_near_field() {
@@ -103,6 +150,41 @@ void RankineSolver::collect_near_field() {
   };
   collect(compressed_->hull_matrix(), true, near_hull_);
   collect(compressed_->surface_matrix(), false, near_surface_);
+  if (linear_options_.near_field_tail) collect_near_field_tail();
+}
+
+void RankineSolver::collect_near_field_tail() {
+  // The truncation of d2(1/r) at the near-field radius R shifts its symbol by a constant ~ 1/R
+  // for waves longer than R: at fine spacing that shift is as large as g / U^2 and the truncated
+  // operator has near-null modes (for a random vector |S^-1 v| grew from 1 at N = 5 020 to 1e7
+  // at 49 400). Its far-field row sum spread over the near free-surface columns restores the
+  // long waves and cancels on the short ones. The sums do not depend on the frequency.
+  const auto nb = static_cast<Index>(n_hull_);
+  const auto nf = static_cast<Index>(n_fs_);
+  const hmatrix::HMatrix& h = compressed_->surface_matrix();
+  near_surface_.tail = Eigen::MatrixXd::Zero(nf, h.n_components());
+  Eigen::VectorXd columns = Eigen::VectorXd::Zero(nf);  // near free-surface columns per row
+  for (std::size_t k = 0; k < near_surface_.rows.size(); ++k)
+    if (near_surface_.cols[k] >= nb) columns(near_surface_.rows[k]) += 1.0;
+  const Eigen::MatrixXd ones = Eigen::MatrixXd::Ones(h.n_cols(), 1);
+  for (const Quantity q : {Quantity::gradient_xx, Quantity::gradient_xy, Quantity::gradient_yy}) {
+    if (!compressed_->has(q)) continue;
+    for (int parity = 0; parity < 2; ++parity) {
+      const int c = compressed_->surface_component(parity, q);
+      std::vector<const Eigen::MatrixXd*> x(static_cast<std::size_t>(h.n_components()), nullptr);
+      x[static_cast<std::size_t>(c)] = &ones;
+      std::vector<Eigen::MatrixXd> full;
+      h.apply(x, full);
+      Eigen::VectorXd near = Eigen::VectorXd::Zero(nf);
+      for (std::size_t k = 0; k < near_surface_.rows.size(); ++k)
+        near(near_surface_.rows[k]) += near_surface_.values(static_cast<Index>(k), c);
+      for (Index r = 0; r < nf; ++r)
+        if (columns(r) > 0.0)
+          near_surface_.tail(r, c) =
+              (full[static_cast<std::size_t>(c)](static_cast<Index>(row_point_[static_cast<std::size_t>(r)]), 0) - near(r)) /
+              columns(r);
+    }
+  }
 }
 
 void RankineSolver::collect_groups() {
@@ -163,9 +245,13 @@ RankineSolver::MatrixXc RankineSolver::solve_compressed(const Parity& p,
   };
 
   auto t0 = Clock::now();
-  const linalg::LinearOperator preconditioner = linear_options_.preconditioner == Preconditioner::block_jacobi
-                                                    ? block_jacobi(p, coefficient, used, which)
-                                                    : near_field_preconditioner(p, coefficient, used, which);
+  linalg::LinearOperator preconditioner = linear_options_.preconditioner == Preconditioner::block_jacobi
+                                              ? block_jacobi(p, coefficient, used, which)
+                                              : near_field_preconditioner(p, coefficient, used, which);
+  if (n_aggregates_ > 0)
+    preconditioner = linalg::TwoLevelPreconditioner(aggregate_, coarse_product(p, coefficient, used, which),
+                                                    std::move(preconditioner))
+                         .linear_operator();
   report.preconditioner_seconds = seconds_since(t0);
   timings.factorization += report.preconditioner_seconds;
 
@@ -207,8 +293,10 @@ linalg::LinearOperator RankineSolver::near_field_preconditioner(const Parity& p,
   for (std::size_t k = 0; k < near_surface_.rows.size(); ++k) {
     const Index r = near_surface_.rows[k];
     Complex value = 0.0;
+    const bool tail = near_surface_.tail.size() > 0 && near_surface_.cols[k] >= nb;
     for (std::size_t u = 0; u < used.size(); ++u)
-      value += coefficient(r, used[u]) * near_surface_.values(static_cast<Index>(k), components[u]);
+      value += coefficient(r, used[u]) * (near_surface_.values(static_cast<Index>(k), components[u]) +
+                                          (tail ? near_surface_.tail(r, components[u]) : 0.0));
     entries.emplace_back(nb + r, near_surface_.cols[k], value);
   }
   linalg::SparseMatrixXc s(n, n);

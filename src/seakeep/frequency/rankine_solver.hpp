@@ -140,6 +140,15 @@ struct LinearSolverOptions {
   double near_field_radius = 5.0;
   double ilut_drop_tolerance = 1e-3;  ///< near_field_ilut: entries below this x the row norm dropped
   int ilut_fill_factor = 5;           ///< near_field_ilut: fill per row over the row's entries
+  /// The near field of a free-surface row also gets the far-field sum of its second-derivative
+  /// blocks (K2xx, K2xy, K2yy; their 1/r^3 tails converge), spread evenly over its free-surface
+  /// columns: the truncated operator then keeps the full one's symbol for waves longer than the
+  /// near field, and its factors stay stable on fine grids (docs/theory/fast-solvers.md).
+  bool near_field_tail = true;
+  /// A coarse level under the near-field preconditioners (linalg/two_level.hpp): free-surface
+  /// panels grouped in square cells of this size in (x, y) [m], hull panels one each, with the
+  /// Galerkin coarse matrix P^T A P. 0: one level only.
+  double coarse_spacing = 0.0;
 };
 
 /// One parity's linear solve at one frequency.
@@ -354,13 +363,18 @@ class RankineSolver {
                                       const Eigen::VectorXd& nu, const MatrixXc& rhs, PhaseTimings& timings,
                                       LinearSolveReport& report) const;
   void collect_near_field();
+  void collect_near_field_tail();
   void collect_groups();
+  void aggregate_unknowns(double spacing);
   [[nodiscard]] std::function<void(const MatrixXc&, MatrixXc&)> near_field_preconditioner(
       const Parity& p, const Eigen::Matrix<Complex, Eigen::Dynamic, 7>& coefficient, std::span<const int> used,
       std::span<const influence::Quantity> which) const;
   [[nodiscard]] std::function<void(const MatrixXc&, MatrixXc&)> block_jacobi(
       const Parity& p, const Eigen::Matrix<Complex, Eigen::Dynamic, 7>& coefficient, std::span<const int> used,
       std::span<const influence::Quantity> which) const;
+  // The coarse level's A P for the parity's system (n x aggregates), from the stored blocks.
+  [[nodiscard]] MatrixXc coarse_product(const Parity& p, const Eigen::Matrix<Complex, Eigen::Dynamic, 7>& coefficient,
+                                        std::span<const int> used, std::span<const influence::Quantity> which) const;
   [[nodiscard]] MatrixXc solve_compressed(const Parity& p, const Eigen::Matrix<Complex, Eigen::Dynamic, 7>& coefficient,
                                           const MatrixXc& rhs, PhaseTimings& timings, LinearSolveReport& report) const;
   // phi and the fluid-side grad phi (x, y, z) on the hull rows for the columns of sigma.
@@ -413,8 +427,14 @@ class RankineSolver {
   struct NearField {
     std::vector<Eigen::Index> rows, cols;
     Eigen::MatrixXd values;  // n_pairs x n_components
+    // Free-surface rows, near_field_tail: per row and component, the row's far-field sum of the
+    // component over the row's near free-surface columns (zero for the other components).
+    Eigen::MatrixXd tail;    // n_fs x n_components
   };
   NearField near_hull_, near_surface_;
+  // coarse_spacing > 0: the aggregate of each unknown (hull panels, then free-surface panels).
+  std::vector<Eigen::Index> aggregate_;
+  Eigen::Index n_aggregates_ = 0;
 };
 
 /// Radiation at the encounter frequencies of `grid` and the exciting forces of all its waves:

@@ -393,6 +393,79 @@ void HMatrix::apply(std::span<const MatrixXd* const> x, std::vector<MatrixXd>& y
   }
 }
 
+void HMatrix::multiply_aggregated(std::span<const Index> aggregate, Index n_aggregates, std::span<const int> components,
+                                  std::vector<MatrixXd>& out) const {
+  SEAKEEP_REQUIRE(static_cast<Index>(aggregate.size()) == n_cols(),
+                  "aggregated product: an aggregate map of " << aggregate.size() << " columns for " << n_cols());
+  SEAKEEP_REQUIRE(n_aggregates >= 1, "aggregated product: " << n_aggregates << " aggregates");
+  for (const Index a : aggregate)
+    SEAKEEP_REQUIRE(a >= 0 && a < n_aggregates, "aggregated product: aggregate " << a << " outside 0.." << n_aggregates - 1);
+  for (const int c : components)
+    SEAKEEP_REQUIRE(c >= 0 && c < n_components_, "aggregated product: component " << c << " of " << n_components_);
+  const std::size_t nk = components.size();
+  // Per block: the aggregates its columns touch (local numbering), and for a low-rank block V P.
+  struct Local {
+    std::vector<Index> aggregates;  // local -> global aggregate
+    std::vector<Index> column_slot; // block column -> local aggregate
+    std::vector<MatrixXd> vp;       // per listed component: k x n_local (low rank only)
+  };
+  std::vector<Local> local(blocks_.size());
+  const auto n_blocks = static_cast<std::ptrdiff_t>(blocks_.size());
+#ifdef SEAKEEP_WITH_OPENMP
+#pragma omp parallel for schedule(dynamic, 4)
+#endif
+  for (std::ptrdiff_t i = 0; i < n_blocks; ++i) {
+    const Block& b = blocks_[static_cast<std::size_t>(i)];
+    Local& l = local[static_cast<std::size_t>(i)];
+    std::map<Index, Index> slot;
+    for (std::size_t j = b.col_begin; j < b.col_end; ++j) {
+      const Index a = aggregate[static_cast<std::size_t>(col_order_[j])];
+      const auto [it, added] = slot.emplace(a, static_cast<Index>(l.aggregates.size()));
+      if (added) l.aggregates.push_back(a);
+      l.column_slot.push_back(it->second);
+    }
+    if (!b.low_rank) continue;
+    const auto n_local = static_cast<Index>(l.aggregates.size());
+    l.vp.resize(nk);
+    for (std::size_t k = 0; k < nk; ++k) {
+      const MatrixXd& v = b.v[static_cast<std::size_t>(components[k])];
+      l.vp[k] = MatrixXd::Zero(v.rows(), n_local);
+      for (Index j = 0; j < v.cols(); ++j) l.vp[k].col(l.column_slot[static_cast<std::size_t>(j)]) += v.col(j);
+    }
+  }
+  out.assign(nk, MatrixXd());
+  for (auto& o : out) o = MatrixXd::Zero(n_rows(), n_aggregates);
+  // Each row leaf owns its rows of out: no two threads write the same entry.
+  const auto n_leaves = static_cast<std::ptrdiff_t>(row_leaves_.size());
+#ifdef SEAKEEP_WITH_OPENMP
+#pragma omp parallel for schedule(dynamic, 2)
+#endif
+  for (std::ptrdiff_t leaf = 0; leaf < n_leaves; ++leaf) {
+    const auto [begin, end] = row_leaves_[static_cast<std::size_t>(leaf)];
+    const auto len = static_cast<Index>(end - begin);
+    for (const std::size_t i : leaf_blocks_[static_cast<std::size_t>(leaf)]) {
+      const Block& b = blocks_[i];
+      const Local& l = local[i];
+      const auto offset = static_cast<Index>(begin - b.row_begin);
+      for (std::size_t k = 0; k < nk; ++k) {
+        const MatrixXd& u = b.u[static_cast<std::size_t>(components[k])];
+        MatrixXd t;
+        if (b.low_rank) {
+          t.noalias() = u.middleRows(offset, len) * l.vp[k];
+        } else {
+          t = MatrixXd::Zero(len, static_cast<Index>(l.aggregates.size()));
+          for (Index j = 0; j < u.cols(); ++j)
+            t.col(l.column_slot[static_cast<std::size_t>(j)]) += u.col(j).segment(offset, len);
+        }
+        for (Index s = 0; s < t.cols(); ++s) {
+          const Index a = l.aggregates[static_cast<std::size_t>(s)];
+          for (Index p = 0; p < len; ++p) out[k](row_order_[begin + static_cast<std::size_t>(p)], a) += t(p, s);
+        }
+      }
+    }
+  }
+}
+
 MatrixXd HMatrix::to_dense(int component) const {
   SEAKEEP_REQUIRE(component >= 0 && component < n_components_, "component " << component << " of " << n_components_);
   const auto c = static_cast<std::size_t>(component);

@@ -70,6 +70,16 @@ class HMatrix {
   /// others are skipped (y[c] left empty) and cost nothing.
   void apply(std::span<const Eigen::MatrixXd* const> x, std::vector<Eigen::MatrixXd>& y) const;
 
+  /// K_c P for the components listed, where P (n_cols x n_aggregates) sums the columns of each
+  /// aggregate: column j of the matrix belongs to aggregate aggregate[j] (0..n_aggregates-1), and
+  /// (K_c P)(i, a) = sum of K_c(i, j) over the j of aggregate a. out[k] is n_rows x n_aggregates
+  /// (original row order) for component components[k]. Costs about n_rows n_cols rank /
+  /// (columns per aggregate) per component, from the stored blocks (the coarse level of a two-level
+  /// preconditioner: linalg/two_level.hpp).
+  /// @throws InputError for a map of the wrong size, an aggregate out of range, or a bad component.
+  void multiply_aggregated(std::span<const Eigen::Index> aggregate, Eigen::Index n_aggregates,
+                           std::span<const int> components, std::vector<Eigen::MatrixXd>& out) const;
+
   /// The dense matrix of component c, from the stored blocks (for tests of small problems).
   [[nodiscard]] Eigen::MatrixXd to_dense(int component) const;
 

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <random>
 
@@ -102,6 +104,35 @@ TEST(HMatrix, ApplyEqualsTheStoredMatrixAndIsRepeatable) {
     // Fixed summation order: bit for bit the same.
     EXPECT_EQ((y[static_cast<std::size_t>(c)] - again[static_cast<std::size_t>(c)]).cwiseAbs().maxCoeff(), 0.0);
   }
+}
+
+TEST(HMatrix, AggregatedProductEqualsTheStoredMatrixTimesTheAggregation) {
+  // Columns grouped in strips of the sheet (aggregates straddle the column clusters), and one
+  // aggregate of a single column: K P from the blocks equals the stored matrix times P.
+  const auto targets = sheet(60, 15, 0.02, 8);
+  const auto sources = sheet(50, 15, 0.0, 9);
+  const Kernel kernel{&targets, &sources};
+  const HMatrix h(ClusterTree(targets, 24), ClusterTree(sources, 24), 2, kernel, {.tolerance = 1e-7});
+  std::vector<Index> aggregate(sources.size());
+  Index n_aggregates = 1;  // aggregate 0: column 0 alone
+  for (std::size_t j = 1; j < sources.size(); ++j) {
+    aggregate[j] = 1 + static_cast<Index>(std::floor(sources[j].lo.x() / 0.3));
+    n_aggregates = std::max(n_aggregates, aggregate[j] + 1);
+  }
+  MatrixXd p = MatrixXd::Zero(h.n_cols(), n_aggregates);
+  for (std::size_t j = 0; j < sources.size(); ++j) p(static_cast<Index>(j), aggregate[j]) = 1.0;
+  std::vector<MatrixXd> kp;
+  const std::array<int, 2> components{1, 0};
+  h.multiply_aggregated(aggregate, n_aggregates, components, kp);
+  ASSERT_EQ(kp.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const MatrixXd expected = h.to_dense(components[k]) * p;
+    EXPECT_LT((kp[k] - expected).norm(), 1e-12 * expected.norm()) << "component " << components[k];
+  }
+  std::vector<Index> short_map(aggregate.begin(), aggregate.end() - 1);
+  EXPECT_THROW(h.multiply_aggregated(short_map, n_aggregates, components, kp), InputError);
+  aggregate[3] = n_aggregates;
+  EXPECT_THROW(h.multiply_aggregated(aggregate, n_aggregates, components, kp), InputError);
 }
 
 TEST(HMatrix, AKernelThatVanishesGivesRankZeroBlocks) {

@@ -9,6 +9,7 @@
 #include "seakeep/linalg/gmres.hpp"
 #include "seakeep/linalg/operators.hpp"
 #include "seakeep/linalg/preconditioners.hpp"
+#include "seakeep/linalg/two_level.hpp"
 
 #include "seakeep/core/error.hpp"
 
@@ -204,6 +205,51 @@ TEST_F(Preconditioned, BlockJacobiReducesTheIterationCount) {
   EXPECT_GT(ratio, 1.5);
   EXPECT_LT(error(s.x), 1e-4);
   EXPECT_EQ(jacobi.factorization().factor_nonzeros, 50 * 50 * 50);
+}
+
+TEST_F(Preconditioned, ACoarseLevelSolvesItsSpaceExactlyAndCutsTheIterations) {
+  // Block Jacobi over the grid rows (as above) under a coarse level of 2 x 2 aggregates
+  // (625 coarse unknowns) with the Galerkin matrix P^T A P: the indefinite matrix's smooth,
+  // slowly converging modes (the 15 Laplacian modes below k^2, wavelength 2 pi / k ~ 20 h and
+  // longer) are resolved by the coarse space.
+  const SparseMatrixXc& a = *a_;
+  auto block = [&](std::span<const Index> set) {
+    MatrixXc out(static_cast<Index>(set.size()), static_cast<Index>(set.size()));
+    for (std::size_t r = 0; r < set.size(); ++r)
+      for (std::size_t c = 0; c < set.size(); ++c) out(static_cast<Index>(r), static_cast<Index>(c)) = a.coeff(set[r], set[c]);
+    return out;
+  };
+  const seakeep::linalg::BlockJacobi jacobi(n, seakeep::linalg::BlockJacobi::contiguous_sets(n, 50), block);
+  constexpr int cells = 2;
+  std::vector<Index> aggregate(static_cast<std::size_t>(n));
+  for (int j = 0; j < grid; ++j)
+    for (int i = 0; i < grid; ++i) aggregate[static_cast<std::size_t>(i + grid * j)] = i / cells + (grid / cells) * (j / cells);
+  const Index m = (grid / cells) * (grid / cells);
+  MatrixXc p = MatrixXc::Zero(n, m);
+  for (Index j = 0; j < n; ++j) p(j, aggregate[static_cast<std::size_t>(j)]) = 1.0;
+  const MatrixXc ap = a * p;
+  const seakeep::linalg::TwoLevelPreconditioner two_level(aggregate, ap, jacobi.linear_operator());
+  EXPECT_EQ(two_level.coarse_size(), m);
+  // The coarse space is solved exactly: M^{-1} A P = P (to the rounding of the coarse LU).
+  MatrixXc mp;
+  two_level.apply(ap, mp);
+  EXPECT_LT((mp - p).norm(), 1e-10 * p.norm());
+  const Solve one = solve(*a_, jacobi.linear_operator(), *b_);
+  const Solve two = solve(*a_, two_level.linear_operator(), *b_);
+  std::cout << "block Jacobi (50): " << one.report.max_iterations() << " iterations; with a 2 x 2 coarse level: "
+            << two.report.max_iterations() << ", residual " << two.report.max_residual() << "\n";
+  EXPECT_TRUE(two.report.converged());
+  EXPECT_LT(error(two.x), 1e-4);
+  // Measured 104 -> 32 steps; a factor 2 is asserted. (5 x 5 aggregates, four per wavelength, give
+  // 77: piecewise-constant cells must be a fraction of the wave they are to resolve.)
+  EXPECT_LT(2 * two.report.max_iterations(), one.report.max_iterations());
+  // A map that does not match, an empty aggregate.
+  EXPECT_THROW(seakeep::linalg::TwoLevelPreconditioner(std::vector<Index>(10, 0), ap, jacobi.linear_operator()),
+               seakeep::InputError);
+  std::vector<Index> gap = aggregate;
+  for (auto& g : gap)
+    if (g == 3) g = 4;
+  EXPECT_THROW(seakeep::linalg::TwoLevelPreconditioner(gap, ap, jacobi.linear_operator()), seakeep::InputError);
 }
 
 TEST_F(Preconditioned, EightRightHandSidesBehaveAsOneAtATime) {

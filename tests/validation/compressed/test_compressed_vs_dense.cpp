@@ -99,6 +99,30 @@ TEST(CompressedSolver, WigleyNeumannKelvinShiftedCollocation) {
   EXPECT_LT(static_cast<double>(c.compressed_influence()->bytes()), 0.6 * static_cast<double>(d.influence_bytes()));
 }
 
+TEST(CompressedSolver, WigleyWithACoarseLevelAndWithoutTheNearFieldTail) {
+  // The preconditioner changes the iterations, never the answer: the two-level form (cells of
+  // L / 7) and the near field without its far-field tail agree with the dense LU as the default.
+  const Wigley w;
+  const RankineSolver d(w.hull, w.grid, w.speed, env, Vec3::Zero(), ForceForm::pressure, {}, HullCollocation::centroid,
+                        dense());
+  const double omega = 3.0 * std::sqrt(env.g / 3.0);
+  const std::array<IncidentWave, 1> waves{incident_wave_at_encounter(omega, w.speed, std::numbers::pi, env.g)};
+  LinearSolverOptions coarse = compressed();
+  coarse.coarse_spacing = 3.0 / 7.0;
+  const RankineSolver c(w.hull, w.grid, w.speed, env, Vec3::Zero(), ForceForm::pressure, {}, HullCollocation::centroid,
+                        coarse);
+  compare("Wigley III NK, coarse level L/7", c, d, omega, waves);
+  LinearSolverOptions no_tail = compressed();
+  no_tail.near_field_tail = false;
+  const RankineSolver t(w.hull, w.grid, w.speed, env, Vec3::Zero(), ForceForm::pressure, {}, HullCollocation::centroid,
+                        no_tail);
+  compare("Wigley III NK, near field without its tail", t, d, omega, waves);
+  coarse.coarse_spacing = -1.0;
+  EXPECT_THROW(RankineSolver(w.hull, w.grid, w.speed, env, Vec3::Zero(), ForceForm::pressure, {},
+                             HullCollocation::centroid, coarse),
+               InputError);
+}
+
 TEST(CompressedSolver, WigleyDoubleBody) {
   const Wigley w;
   const baseflow::DoubleBodyFlow flow(w.hull, w.speed);
