@@ -11,7 +11,9 @@
 ///
 /// Usage: compressed_solver_scaling_sweeps [--fs-ppl 40] [--hull 40x10] [--dense] [--tolerance 1e-6]
 ///          [--preconditioner ilut|near-field|block-jacobi] [--radius 5] [--ilut 1e-3,5] [--leaf 64] [--eta 2] [--restart 300]
-///          [--per-column]
+///          [--per-column] [--no-tail] [--coarse-ppl P]
+/// (--no-tail: the near field without its far-field tail; --coarse-ppl: a Galerkin coarse level of
+/// free-surface cells L / P wide.)
 /// Run each size in its own process so the peak memory is its own (bench/results/compressed_scaling.txt).
 
 #include "seakeep/frequency/compressed_influence.hpp"
@@ -60,8 +62,8 @@ int main(int argc, char** argv) {
   int hull_length = 40, hull_girth = 10;
   bool with_dense = false;
   double coarse_ppl = 0.0;   // --coarse-ppl: a coarse level of cells L / P wide
-  bool shared_space = true;
-  bool tail = true;          // --no-tail: the near field without its far-field tail  // --per-column: a GMRES basis per right-hand side
+  bool shared_space = true;  // --per-column: a GMRES basis per right-hand side
+  bool tail = true;          // --no-tail: the near field without its far-field tail
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--fs-ppl" && i + 1 < argc) fs_ppl = std::stod(argv[++i]);
@@ -78,7 +80,7 @@ int main(int argc, char** argv) {
     else if (a == "--ilut" && i + 1 < argc) std::sscanf(argv[++i], "%lg,%d", &drop, &fill);
     else if (a == "--preconditioner" && i + 1 < argc) preconditioner = argv[++i];
     else {
-      std::fprintf(stderr, "usage: %s [--fs-ppl P] [--hull LxG] [--dense] [--tolerance T] [--preconditioner ilut|near-field|block-jacobi] [--radius R]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--fs-ppl P] [--hull LxG] [--dense] [--tolerance T] [--preconditioner ilut|near-field|block-jacobi] [--radius R] [--ilut DROP,FILL] [--leaf N] [--eta E] [--restart K] [--per-column] [--no-tail] [--coarse-ppl P]\n", argv[0]);
       return 2;
     }
   }

@@ -422,6 +422,8 @@ toml::table linear_solver_report(const SpeedSolution& s) {
     t.insert("gmres_krylov_space", frequency::LinearSolverOptions{}.gmres_shared_space
                                        ? "one per parity, shared by its right-hand sides (block GMRES)"
                                        : "one per right-hand side");
+    // The near-field preconditioners carry the far-field tail of the second-derivative blocks.
+    t.insert("near_field_tail", frequency::LinearSolverOptions{}.near_field_tail);
     t.insert("gmres", s.gmres);
   }
   return t;
