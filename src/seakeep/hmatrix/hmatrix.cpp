@@ -314,6 +314,20 @@ void HMatrix::partition(const ClusterTree& rows, const ClusterTree& cols, int r,
   }
 }
 
+template <class F>
+void HMatrix::for_each_leaf_block(F&& f) const {
+  const auto n_leaves = static_cast<std::ptrdiff_t>(row_leaves_.size());
+#ifdef SEAKEEP_WITH_OPENMP
+#pragma omp parallel for schedule(dynamic, 2)
+#endif
+  for (std::ptrdiff_t l = 0; l < n_leaves; ++l) {
+    const auto [begin, end] = row_leaves_[static_cast<std::size_t>(l)];
+    const auto len = static_cast<Index>(end - begin);
+    for (const std::size_t i : leaf_blocks_[static_cast<std::size_t>(l)])
+      f(begin, len, i, static_cast<Index>(begin - blocks_[i].row_begin));
+  }
+}
+
 void HMatrix::apply(const MatrixXd& x, std::vector<MatrixXd>& y) const {
   const std::vector<const MatrixXd*> all(static_cast<std::size_t>(n_components_), &x);
   apply(all, y);
@@ -364,28 +378,19 @@ void HMatrix::apply(std::span<const MatrixXd* const> x, std::vector<MatrixXd>& y
   std::vector<MatrixXd> yp(nc);
   for (std::size_t c = 0; c < nc; ++c)
     if (xp[c]) yp[c] = MatrixXd::Zero(n_rows(), r);
-  const auto n_leaves = static_cast<std::ptrdiff_t>(row_leaves_.size());
-#ifdef SEAKEEP_WITH_OPENMP
-#pragma omp parallel for schedule(dynamic, 2)
-#endif
-  for (std::ptrdiff_t l = 0; l < n_leaves; ++l) {
-    const auto [begin, end] = row_leaves_[static_cast<std::size_t>(l)];
-    const auto len = static_cast<Index>(end - begin);
-    for (const std::size_t i : leaf_blocks_[static_cast<std::size_t>(l)]) {
-      const Block& b = blocks_[i];
-      const auto offset = static_cast<Index>(begin - b.row_begin);
-      for (std::size_t c = 0; c < nc; ++c) {
-        if (!xp[c]) continue;
-        auto target = yp[c].middleRows(static_cast<Index>(begin), len);
-        if (b.low_rank)
-          add_product(b.u[c].middleRows(offset, len), vx[i][c], target);
-        else
-          add_product(b.u[c].middleRows(offset, len),
-                      xp[c]->middleRows(static_cast<Index>(b.col_begin), static_cast<Index>(b.col_end - b.col_begin)),
-                      target);
-      }
+  for_each_leaf_block([&](std::size_t begin, Index len, std::size_t i, Index offset) {
+    const Block& b = blocks_[i];
+    for (std::size_t c = 0; c < nc; ++c) {
+      if (!xp[c]) continue;
+      auto target = yp[c].middleRows(static_cast<Index>(begin), len);
+      if (b.low_rank)
+        add_product(b.u[c].middleRows(offset, len), vx[i][c], target);
+      else
+        add_product(b.u[c].middleRows(offset, len),
+                    xp[c]->middleRows(static_cast<Index>(b.col_begin), static_cast<Index>(b.col_end - b.col_begin)),
+                    target);
     }
-  }
+  });
   for (std::size_t c = 0; c < nc; ++c) {
     if (!xp[c]) continue;
     y[c].resize(n_rows(), r);
@@ -436,34 +441,24 @@ void HMatrix::multiply_aggregated(std::span<const Index> aggregate, Index n_aggr
   out.assign(nk, MatrixXd());
   for (auto& o : out) o = MatrixXd::Zero(n_rows(), n_aggregates);
   // Each row leaf owns its rows of out: no two threads write the same entry.
-  const auto n_leaves = static_cast<std::ptrdiff_t>(row_leaves_.size());
-#ifdef SEAKEEP_WITH_OPENMP
-#pragma omp parallel for schedule(dynamic, 2)
-#endif
-  for (std::ptrdiff_t leaf = 0; leaf < n_leaves; ++leaf) {
-    const auto [begin, end] = row_leaves_[static_cast<std::size_t>(leaf)];
-    const auto len = static_cast<Index>(end - begin);
-    for (const std::size_t i : leaf_blocks_[static_cast<std::size_t>(leaf)]) {
-      const Block& b = blocks_[i];
-      const Local& l = local[i];
-      const auto offset = static_cast<Index>(begin - b.row_begin);
-      for (std::size_t k = 0; k < nk; ++k) {
-        const MatrixXd& u = b.u[static_cast<std::size_t>(components[k])];
-        MatrixXd t;
-        if (b.low_rank) {
-          t.noalias() = u.middleRows(offset, len) * l.vp[k];
-        } else {
-          t = MatrixXd::Zero(len, static_cast<Index>(l.aggregates.size()));
-          for (Index j = 0; j < u.cols(); ++j)
-            t.col(l.column_slot[static_cast<std::size_t>(j)]) += u.col(j).segment(offset, len);
-        }
-        for (Index s = 0; s < t.cols(); ++s) {
-          const Index a = l.aggregates[static_cast<std::size_t>(s)];
-          for (Index p = 0; p < len; ++p) out[k](row_order_[begin + static_cast<std::size_t>(p)], a) += t(p, s);
-        }
+  for_each_leaf_block([&](std::size_t begin, Index len, std::size_t i, Index offset) {
+    const Block& b = blocks_[i];
+    const Local& l = local[i];
+    for (std::size_t k = 0; k < nk; ++k) {
+      const MatrixXd& u = b.u[static_cast<std::size_t>(components[k])];
+      MatrixXd t;
+      if (b.low_rank) {
+        t.noalias() = u.middleRows(offset, len) * l.vp[k];
+      } else {
+        t = MatrixXd::Zero(len, static_cast<Index>(l.aggregates.size()));
+        for (Index j = 0; j < u.cols(); ++j) t.col(l.column_slot[static_cast<std::size_t>(j)]) += u.col(j).segment(offset, len);
+      }
+      for (Index s = 0; s < t.cols(); ++s) {
+        const Index a = l.aggregates[static_cast<std::size_t>(s)];
+        for (Index p = 0; p < len; ++p) out[k](row_order_[begin + static_cast<std::size_t>(p)], a) += t(p, s);
       }
     }
-  }
+  });
 }
 
 MatrixXd HMatrix::to_dense(int component) const {

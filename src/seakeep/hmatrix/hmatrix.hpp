@@ -102,6 +102,11 @@ class HMatrix {
     std::vector<Eigen::MatrixXd> v;  // per component: k x n (low rank only)
   };
   void partition(const ClusterTree& rows, const ClusterTree& cols, int r, int c);
+  // f(begin, len, block index, offset of the leaf in the block) for every row leaf (positions
+  // begin..begin+len-1) and every block over it: the leaves in parallel (each owns its rows), the
+  // blocks of a leaf in a fixed order, so sums are the same bits on any thread count.
+  template <class F>
+  void for_each_leaf_block(F&& f) const;
 
   int n_components_ = 1;
   HMatrixOptions options_;
