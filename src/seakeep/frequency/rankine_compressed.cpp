@@ -157,8 +157,8 @@ void RankineSolver::collect_near_field_tail() {
   // The truncation of d2(1/r) at the near-field radius R shifts its symbol by a constant ~ 1/R
   // for waves longer than R: at fine spacing that shift is as large as g / U^2 and the truncated
   // operator has near-null modes (for a random vector |S^-1 v| grew from 1 at N = 5 020 to 1e7
-  // at 49 400). Its far-field row sum spread over the near free-surface columns restores the
-  // long waves and cancels on the short ones. The sums do not depend on the frequency.
+  // at 49 400). Its far-field row sum spread over the near free-surface columns removes that shift
+  // on the long waves and cancels on the short ones. The sums do not depend on the frequency.
   const auto nb = static_cast<Index>(n_hull_);
   const auto nf = static_cast<Index>(n_fs_);
   const hmatrix::HMatrix& h = compressed_->surface_matrix();

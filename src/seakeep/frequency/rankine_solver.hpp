@@ -142,8 +142,8 @@ struct LinearSolverOptions {
   int ilut_fill_factor = 5;           ///< near_field_ilut: fill per row over the row's entries
   /// The near field of a free-surface row also gets the far-field sum of its second-derivative
   /// blocks (K2xx, K2xy, K2yy; their 1/r^3 tails converge), spread evenly over its free-surface
-  /// columns: the truncated operator then keeps the full one's symbol for waves longer than the
-  /// near field, and its factors stay stable on fine grids (docs/theory/fast-solvers.md).
+  /// columns. That removes the constant shift which cutting the tail leaves on waves longer than
+  /// the near field, and keeps its factors stable on fine grids (docs/theory/fast-solvers.md).
   bool near_field_tail = true;
   /// A coarse level under the near-field preconditioners (linalg/two_level.hpp): free-surface
   /// panels grouped in square cells of this size in (x, y) [m], hull panels one each, with the
