@@ -18,10 +18,9 @@
 #include "seakeep/linalg/preconditioners.hpp"
 #include "seakeep/linalg/two_level.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <map>
-
-#include <chrono>
 #include <sstream>
 
 namespace seakeep::frequency {
@@ -62,10 +61,12 @@ void RankineSolver::build_compressed(const mesh::PanelMesh& hull, const freesurf
   const LinearSolverOptions& o = linear_options_;
   SEAKEEP_REQUIRE(o.compression_tolerance > 0.0 && o.compression_tolerance < 1e-2 && o.eta > 0.0 && o.leaf_size >= 4 &&
                       o.gmres_tolerance > 0.0 && o.gmres_tolerance < 1.0 && o.gmres_restart > 0 &&
-                      o.gmres_max_iterations > 0 && o.preconditioner_block >= 1,
+                      o.gmres_max_iterations > 0 && o.preconditioner_block >= 1 && std::isfinite(o.coarse_spacing) &&
+                      o.coarse_spacing >= 0.0,
                   "compressed solver options out of range: tolerance " << o.compression_tolerance << " (0..1e-2), eta "
                       << o.eta << ", leaf size " << o.leaf_size << " (>= 4), GMRES tolerance " << o.gmres_tolerance
-                      << ", restart " << o.gmres_restart << ", iterations " << o.gmres_max_iterations);
+                      << ", restart " << o.gmres_restart << ", iterations " << o.gmres_max_iterations
+                      << ", coarse spacing " << o.coarse_spacing << " [m] (>= 0; 0: no coarse level)");
   influence::TargetSet hull_targets = hull_collocation_ == HullCollocation::panel_average
                                           ? influence::panel_average_targets(hull)
                                           : influence::point_targets(hull_points_, hull_normal_vectors_);
@@ -77,8 +78,6 @@ void RankineSolver::build_compressed(const mesh::PanelMesh& hull, const freesurf
     collect_near_field();
   else
     collect_groups();
-  SEAKEEP_REQUIRE(std::isfinite(o.coarse_spacing) && o.coarse_spacing >= 0.0,
-                  "coarse_spacing must be >= 0 [m] (0: no coarse level), got " << o.coarse_spacing);
   if (o.coarse_spacing > 0.0) aggregate_unknowns(o.coarse_spacing);
 }
 
@@ -166,24 +165,28 @@ void RankineSolver::collect_near_field_tail() {
   Eigen::VectorXd columns = Eigen::VectorXd::Zero(nf);  // near free-surface columns per row
   for (std::size_t k = 0; k < near_surface_.rows.size(); ++k)
     if (near_surface_.cols[k] >= nb) columns(near_surface_.rows[k]) += 1.0;
+  // Row sums of every second-derivative component of both parities, in one product.
   const Eigen::MatrixXd ones = Eigen::MatrixXd::Ones(h.n_cols(), 1);
-  for (const Quantity q : {Quantity::gradient_xx, Quantity::gradient_xy, Quantity::gradient_yy}) {
-    if (!compressed_->has(q)) continue;
-    for (int parity = 0; parity < 2; ++parity) {
-      const int c = compressed_->surface_component(parity, q);
-      std::vector<const Eigen::MatrixXd*> x(static_cast<std::size_t>(h.n_components()), nullptr);
-      x[static_cast<std::size_t>(c)] = &ones;
-      std::vector<Eigen::MatrixXd> full;
-      h.apply(x, full);
-      Eigen::VectorXd near = Eigen::VectorXd::Zero(nf);
-      for (std::size_t k = 0; k < near_surface_.rows.size(); ++k)
-        near(near_surface_.rows[k]) += near_surface_.values(static_cast<Index>(k), c);
-      for (Index r = 0; r < nf; ++r)
-        if (columns(r) > 0.0)
-          near_surface_.tail(r, c) =
-              (full[static_cast<std::size_t>(c)](static_cast<Index>(row_point_[static_cast<std::size_t>(r)]), 0) - near(r)) /
-              columns(r);
-    }
+  std::vector<const Eigen::MatrixXd*> x(static_cast<std::size_t>(h.n_components()), nullptr);
+  std::vector<int> tails;
+  for (const Quantity q : {Quantity::gradient_xx, Quantity::gradient_xy, Quantity::gradient_yy})
+    if (compressed_->has(q))
+      for (int parity = 0; parity < 2; ++parity) {
+        tails.push_back(compressed_->surface_component(parity, q));
+        x[static_cast<std::size_t>(tails.back())] = &ones;
+      }
+  if (tails.empty()) return;
+  std::vector<Eigen::MatrixXd> full;
+  h.apply(x, full);
+  for (const int c : tails) {
+    Eigen::VectorXd near = Eigen::VectorXd::Zero(nf);
+    for (std::size_t k = 0; k < near_surface_.rows.size(); ++k)
+      near(near_surface_.rows[k]) += near_surface_.values(static_cast<Index>(k), c);
+    for (Index r = 0; r < nf; ++r)
+      if (columns(r) > 0.0)
+        near_surface_.tail(r, c) =
+            (full[static_cast<std::size_t>(c)](static_cast<Index>(row_point_[static_cast<std::size_t>(r)]), 0) - near(r)) /
+            columns(r);
   }
 }
 

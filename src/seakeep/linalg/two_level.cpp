@@ -114,6 +114,5 @@ LinearOperator TwoLevelPreconditioner::linear_operator() const {
 Eigen::Index TwoLevelPreconditioner::size() const { return static_cast<Index>(impl_->aggregate.size()); }
 Eigen::Index TwoLevelPreconditioner::coarse_size() const { return impl_->m; }
 const FactorizationReport& TwoLevelPreconditioner::factorization() const { return impl_->report; }
-MatrixXc TwoLevelPreconditioner::restrict_rows(const MatrixXc& x) const { return impl_->restrict_rows(x); }
 
 }  // namespace seakeep::linalg

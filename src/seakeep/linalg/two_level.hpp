@@ -47,9 +47,6 @@ class TwoLevelPreconditioner {
   /// The coarse LU: its time and storage (A P included in bytes).
   [[nodiscard]] const FactorizationReport& factorization() const;
 
-  /// P^T x: the sums of the rows of x over each aggregate (m x r).
-  [[nodiscard]] MatrixXc restrict_rows(const MatrixXc& x) const;
-
   struct Impl;
 
  private:
