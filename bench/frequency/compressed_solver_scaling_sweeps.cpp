@@ -127,8 +127,8 @@ int main(int argc, char** argv) {
     for (const auto* st : {&c->hull_stats(), &c->surface_stats()})
       std::printf("  %s rows: %zu dense blocks (%.0f MB), %zu low-rank blocks (%.0f MB, mean rank %.1f, max %zu), "
                   "%.2f of dense storage, %.3g entries evaluated\n",
-                  st == &c->hull_stats() ? "hull" : "free-surface", st->dense_blocks, 8e-6 * double(st->dense_entries),
-                  st->low_rank_blocks, 8e-6 * double(st->low_rank_entries), st->mean_rank, st->max_rank, st->compression,
+                  st == &c->hull_stats() ? "hull" : "free-surface", st->dense_blocks, 1e-6 * double(st->entry_bytes * st->dense_entries),
+                  st->low_rank_blocks, 1e-6 * double(st->entry_bytes * st->low_rank_entries), st->mean_rank, st->max_rank, st->compression,
                   double(st->evaluated_entries));
   std::fflush(stdout);
   if (with_dense) {

@@ -274,7 +274,8 @@ TEST(Cli, RankineCompressedPathAgreesWithTheDenseRun) {
   }
   const std::string json = file_text(compressed / "run.json");
   for (const char* key : {"\"linear_solver\"", "\"compressed\"", "\"influence_memory_mb\"", "\"gmres\"",
-                          "\"iterations\"", "\"residual\"", "\"gmres_krylov_space\"", "\"near_field_tail\""})
+                          "\"iterations\"", "\"residual\"", "\"gmres_krylov_space\"", "\"near_field_tail\"",
+                          "\"block_precision\" : \"single\""})
     EXPECT_NE(json.find(key), std::string::npos) << key;
   EXPECT_NE(file_text(dense / "run.json").find("\"method\" : \"dense\""), std::string::npos)
       << "the small case must stay on the dense path by default";

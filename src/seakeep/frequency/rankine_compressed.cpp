@@ -72,7 +72,11 @@ void RankineSolver::build_compressed(const mesh::PanelMesh& hull, const freesurf
                                           : influence::point_targets(hull_points_, hull_normal_vectors_);
   compressed_ = std::make_shared<const CompressedInfluence>(
       hull, grid.mesh(), std::move(hull_targets), surface_points_, gradient, lateral_flow_,
-      hmatrix::HMatrixOptions{.tolerance = o.compression_tolerance, .eta = o.eta, .min_low_rank_size = 16}, o.leaf_size);
+      hmatrix::HMatrixOptions{.tolerance = o.compression_tolerance,
+                              .eta = o.eta,
+                              .min_low_rank_size = 16,
+                              .single_precision = o.single_precision_blocks()},
+      o.leaf_size);
 
   if (o.preconditioner != Preconditioner::block_jacobi)
     collect_near_field();

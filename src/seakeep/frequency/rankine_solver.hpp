@@ -124,6 +124,11 @@ struct LinearSolverOptions {
   LinearSolverKind kind = LinearSolverKind::automatic;
   std::size_t automatic_limit = 6000;  ///< unknowns above which `automatic` compresses
   double compression_tolerance = 1e-6; ///< relative ACA error of each far-field block
+  /// The compressed blocks are stored in float (products in double) when compression_tolerance
+  /// is at least this: their rounding, 2^-24 = 6e-8 relative per entry, then stays below a
+  /// sixteenth of the compression error, and the products read half the memory.
+  static constexpr double single_precision_tolerance = 1e-6;
+  [[nodiscard]] bool single_precision_blocks() const { return compression_tolerance >= single_precision_tolerance; }
   double eta = 2.0;                    ///< admissibility min(diam) <= eta dist
   std::size_t leaf_size = 64;          ///< panels (points) per cluster-tree leaf
   double gmres_tolerance = 1e-8;       ///< relative residual of each right-hand side

@@ -4,6 +4,7 @@
 #include "seakeep/hmatrix/hmatrix.hpp"
 
 #include "seakeep/core/error.hpp"
+#include "seakeep/hmatrix/block_product.hpp"
 
 #include <Eigen/QR>
 #include <Eigen/SVD>
@@ -29,21 +30,17 @@ constexpr double negligible = 1e-13;
 // taken as zero in the block.
 constexpr int zero_row_tries = 3;
 
-// y += a x for column-major a (m x n) and a few columns r of x and y. Eigen's GEMM packs a, the
-// large operand, on every call, tripling the memory traffic of a product that is memory bound
-// (2 flops per stored double); here each column of a is read once and used for all r columns.
+// y += a x and y = a x through the blocked kernel (block_product.hpp): Eigen's GEMM would pack a,
+// the large operand, on every call, tripling the memory traffic of a memory-bound product.
 template <class A, class X, class Y>
 void add_product(const A& a, const X& x, Y&& y) {
-  const Index m = a.rows(), n = a.cols(), r = x.cols();
-  for (Index j = 0; j < n; ++j) {
-    const double* aj = a.data() + j * a.outerStride();
-    for (Index c = 0; c < r; ++c) {
-      const double xjc = x(j, c);
-      if (xjc == 0.0) continue;
-      double* yc = y.data() + c * y.outerStride();
-      for (Index i = 0; i < m; ++i) yc[i] += aj[i] * xjc;
-    }
-  }
+  add_block_product(a.data(), a.outerStride(), a.rows(), a.cols(), x.data(), x.outerStride(), x.cols(), y.data(),
+                    y.outerStride());
+}
+template <class A, class X>
+void multiply(const A& a, const X& x, MatrixXd& y) {
+  y.setZero(a.rows(), x.cols());
+  add_product(a, x, y);
 }
 
 // The rows and columns of one block, evaluated at most once for all components.
@@ -217,6 +214,9 @@ HMatrix::HMatrix(const ClusterTree& rows, const ClusterTree& cols, int n_compone
   for (const Block& b : blocks_)
     if (!b.low_rank)
       for (std::size_t c = 0; c < nc; ++c) scale[c] = std::max(scale[c], b.u[c].cwiseAbs().maxCoeff());
+  if (options_.single_precision)
+    for (Block& b : blocks_)
+      if (!b.low_rank) b.to_single();
 
   // Exceptions must not leave an OpenMP region: the first is kept and rethrown.
   std::exception_ptr failure;
@@ -241,6 +241,7 @@ HMatrix::HMatrix(const ClusterTree& rows, const ClusterTree& cols, int n_compone
       if (!ok) {
         // Not low rank at this size after all: stored dense.
         evaluated[static_cast<std::size_t>(i)] += fill_dense(b);
+        if (options_.single_precision) b.to_single();
         continue;
       }
       b.u.resize(nc);
@@ -250,6 +251,7 @@ HMatrix::HMatrix(const ClusterTree& rows, const ClusterTree& cols, int n_compone
         b.u[c] = std::move(factors[c].u);
         b.v[c] = std::move(factors[c].v);
       }
+      if (options_.single_precision) b.to_single();
     } catch (...) {
 #ifdef SEAKEEP_WITH_OPENMP
 #pragma omp critical(seakeep_hmatrix_failure)
@@ -267,15 +269,17 @@ HMatrix::HMatrix(const ClusterTree& rows, const ClusterTree& cols, int n_compone
     if (b.low_rank) {
       ++stats_.low_rank_blocks;
       for (std::size_t c = 0; c < nc; ++c) {
-        stats_.low_rank_entries += static_cast<std::size_t>(b.u[c].size() + b.v[c].size());
-        stats_.max_rank = std::max(stats_.max_rank, static_cast<std::size_t>(b.u[c].cols()));
-        rank_sum += static_cast<std::size_t>(b.u[c].cols());
+        const auto rank = static_cast<std::size_t>(with_u(b, c, [](const auto& u) { return u.cols(); }));
+        stats_.low_rank_entries += rank * (b.row_end - b.row_begin + b.col_end - b.col_begin);
+        stats_.max_rank = std::max(stats_.max_rank, rank);
+        rank_sum += rank;
       }
     } else {
       ++stats_.dense_blocks;
-      for (std::size_t c = 0; c < nc; ++c) stats_.dense_entries += static_cast<std::size_t>(b.u[c].size());
+      stats_.dense_entries += nc * (b.row_end - b.row_begin) * (b.col_end - b.col_begin);
     }
   }
+  stats_.entry_bytes = options_.single_precision ? sizeof(float) : sizeof(double);
   stats_.mean_rank = stats_.low_rank_blocks ? double(rank_sum) / double(stats_.low_rank_blocks * nc) : 0.0;
   stats_.compression = double(stats_.dense_entries + stats_.low_rank_entries) /
                        (double(nc) * double(row_order_.size()) * double(col_order_.size()));
@@ -298,7 +302,7 @@ void HMatrix::partition(const ClusterTree& rows, const ClusterTree& cols, int r,
   const bool admissible = distance > 0.0 && std::min(rn.box.diameter(), cn.box.diameter()) <= options_.eta * distance;
   const bool large = rn.size() >= options_.min_low_rank_size && cn.size() >= options_.min_low_rank_size;
   if ((admissible && large) || (rn.is_leaf() && cn.is_leaf()) || (admissible && (rn.is_leaf() || cn.is_leaf()))) {
-    blocks_.push_back({rn.begin, rn.end, cn.begin, cn.end, admissible && large, {}, {}});
+    blocks_.push_back({rn.begin, rn.end, cn.begin, cn.end, admissible && large, {}, {}, {}, {}});
     return;
   }
   // Split the side that can be split (both when both can).
@@ -373,7 +377,10 @@ void HMatrix::apply(std::span<const MatrixXd* const> x, std::vector<MatrixXd>& y
     out.resize(nc);
     for (std::size_t c = 0; c < nc; ++c)
       if (xp[c])
-        out[c].noalias() = b.v[c] * xp[c]->middleRows(static_cast<Index>(b.col_begin), static_cast<Index>(b.col_end - b.col_begin));
+        with_v(b, c, [&](const auto& v) {
+          multiply(v, xp[c]->middleRows(static_cast<Index>(b.col_begin), static_cast<Index>(b.col_end - b.col_begin)),
+                   out[c]);
+        });
   }
   std::vector<MatrixXd> yp(nc);
   for (std::size_t c = 0; c < nc; ++c)
@@ -383,12 +390,14 @@ void HMatrix::apply(std::span<const MatrixXd* const> x, std::vector<MatrixXd>& y
     for (std::size_t c = 0; c < nc; ++c) {
       if (!xp[c]) continue;
       auto target = yp[c].middleRows(static_cast<Index>(begin), len);
-      if (b.low_rank)
-        add_product(b.u[c].middleRows(offset, len), vx[i][c], target);
-      else
-        add_product(b.u[c].middleRows(offset, len),
-                    xp[c]->middleRows(static_cast<Index>(b.col_begin), static_cast<Index>(b.col_end - b.col_begin)),
-                    target);
+      with_u(b, c, [&](const auto& u) {
+        if (b.low_rank)
+          add_product(u.middleRows(offset, len), vx[i][c], target);
+        else
+          add_product(u.middleRows(offset, len),
+                      xp[c]->middleRows(static_cast<Index>(b.col_begin), static_cast<Index>(b.col_end - b.col_begin)),
+                      target);
+      });
     }
   });
   for (std::size_t c = 0; c < nc; ++c) {
@@ -433,9 +442,11 @@ void HMatrix::multiply_aggregated(std::span<const Index> aggregate, Index n_aggr
     const auto n_local = static_cast<Index>(l.aggregates.size());
     l.vp.resize(nk);
     for (std::size_t k = 0; k < nk; ++k) {
-      const MatrixXd& v = b.v[static_cast<std::size_t>(components[k])];
-      l.vp[k] = MatrixXd::Zero(v.rows(), n_local);
-      for (Index j = 0; j < v.cols(); ++j) l.vp[k].col(l.column_slot[static_cast<std::size_t>(j)]) += v.col(j);
+      with_v(b, static_cast<std::size_t>(components[k]), [&](const auto& v) {
+        l.vp[k] = MatrixXd::Zero(v.rows(), n_local);
+        for (Index j = 0; j < v.cols(); ++j)
+          l.vp[k].col(l.column_slot[static_cast<std::size_t>(j)]) += v.col(j).template cast<double>();
+      });
     }
   }
   out.assign(nk, MatrixXd());
@@ -445,14 +456,16 @@ void HMatrix::multiply_aggregated(std::span<const Index> aggregate, Index n_aggr
     const Block& b = blocks_[i];
     const Local& l = local[i];
     for (std::size_t k = 0; k < nk; ++k) {
-      const MatrixXd& u = b.u[static_cast<std::size_t>(components[k])];
       MatrixXd t;
-      if (b.low_rank) {
-        t.noalias() = u.middleRows(offset, len) * l.vp[k];
-      } else {
-        t = MatrixXd::Zero(len, static_cast<Index>(l.aggregates.size()));
-        for (Index j = 0; j < u.cols(); ++j) t.col(l.column_slot[static_cast<std::size_t>(j)]) += u.col(j).segment(offset, len);
-      }
+      with_u(b, static_cast<std::size_t>(components[k]), [&](const auto& u) {
+        if (b.low_rank) {
+          t.noalias() = u.middleRows(offset, len).template cast<double>() * l.vp[k];
+        } else {
+          t = MatrixXd::Zero(len, static_cast<Index>(l.aggregates.size()));
+          for (Index j = 0; j < u.cols(); ++j)
+            t.col(l.column_slot[static_cast<std::size_t>(j)]) += u.col(j).segment(offset, len).template cast<double>();
+        }
+      });
       for (Index s = 0; s < t.cols(); ++s) {
         const Index a = l.aggregates[static_cast<std::size_t>(s)];
         for (Index p = 0; p < len; ++p) out[k](row_order_[begin + static_cast<std::size_t>(p)], a) += t(p, s);
@@ -466,7 +479,9 @@ MatrixXd HMatrix::to_dense(int component) const {
   const auto c = static_cast<std::size_t>(component);
   MatrixXd out(n_rows(), n_cols());
   for (const Block& b : blocks_) {
-    const MatrixXd block = b.low_rank ? MatrixXd(b.u[c] * b.v[c]) : b.u[c];
+    const MatrixXd u = with_u(b, c, [](const auto& f) { return MatrixXd(f.template cast<double>()); });
+    const MatrixXd block = b.low_rank ? MatrixXd(u * with_v(b, c, [](const auto& f) { return MatrixXd(f.template cast<double>()); }))
+                                      : u;
     for (std::size_t i = b.row_begin; i < b.row_end; ++i)
       for (std::size_t j = b.col_begin; j < b.col_end; ++j)
         out(row_order_[i], col_order_[j]) = block(static_cast<Index>(i - b.row_begin), static_cast<Index>(j - b.col_begin));
@@ -476,10 +491,23 @@ MatrixXd HMatrix::to_dense(int component) const {
 
 void HMatrix::for_each_dense_block(
     const std::function<void(std::span<const Index>, std::span<const Index>, std::span<const MatrixXd>)>& f) const {
-  for (const Block& b : blocks_)
-    if (!b.low_rank)
-      f(std::span<const Index>(row_order_.data() + b.row_begin, b.row_end - b.row_begin),
-        std::span<const Index>(col_order_.data() + b.col_begin, b.col_end - b.col_begin), b.u);
+  std::vector<MatrixXd> widened;
+  for (const Block& b : blocks_) {
+    if (b.low_rank) continue;
+    if (!b.uf.empty()) {
+      widened.clear();
+      for (const auto& u : b.uf) widened.emplace_back(u.cast<double>());
+    }
+    f(std::span<const Index>(row_order_.data() + b.row_begin, b.row_end - b.row_begin),
+      std::span<const Index>(col_order_.data() + b.col_begin, b.col_end - b.col_begin), b.uf.empty() ? b.u : widened);
+  }
+}
+
+void HMatrix::Block::to_single() {
+  for (const auto& f : u) uf.emplace_back(f.cast<float>());
+  for (const auto& f : v) vf.emplace_back(f.cast<float>());
+  std::vector<MatrixXd>().swap(u);
+  std::vector<MatrixXd>().swap(v);
 }
 
 }  // namespace seakeep::hmatrix

@@ -38,6 +38,9 @@ struct HMatrixOptions {
   double eta = 2.0;         ///< admissibility parameter, > 0 (smaller: more dense blocks, lower ranks)
   /// Blocks with fewer rows or columns than this stay dense (ACA would not pay off).
   std::size_t min_low_rank_size = 16;
+  /// Store the blocks in float (products still in double): half the memory and memory traffic,
+  /// for a rounding of each entry by 2^-24 (6e-8) relative, well inside a tolerance >= 1e-6.
+  bool single_precision = false;
 };
 
 /// Storage and compression figures.
@@ -51,7 +54,8 @@ struct HMatrixStats {
   std::size_t evaluated_entries = 0; ///< entries asked of BlockEntries while building (per component)
   /// Stored doubles over those of the dense matrices (C n_rows n_cols).
   double compression = 0.0;
-  [[nodiscard]] std::size_t bytes() const { return 8 * (dense_entries + low_rank_entries); }
+  std::size_t entry_bytes = 8;       ///< 8 (double) or 4 (single-precision storage)
+  [[nodiscard]] std::size_t bytes() const { return entry_bytes * (dense_entries + low_rank_entries); }
 };
 
 class HMatrix {
@@ -100,7 +104,18 @@ class HMatrix {
     bool low_rank = false;
     std::vector<Eigen::MatrixXd> u;  // per component: m x k (low rank) or the m x n dense block
     std::vector<Eigen::MatrixXd> v;  // per component: k x n (low rank only)
+    std::vector<Eigen::MatrixXf> uf, vf;  // the same in single precision (u, v then empty)
+    void to_single();
   };
+  // f(u or uf of component c), f(v or vf of component c): whichever the block stores.
+  template <class F>
+  static decltype(auto) with_u(const Block& b, std::size_t c, F&& f) {
+    return b.uf.empty() ? f(b.u[c]) : f(b.uf[c]);
+  }
+  template <class F>
+  static decltype(auto) with_v(const Block& b, std::size_t c, F&& f) {
+    return b.vf.empty() ? f(b.v[c]) : f(b.vf[c]);
+  }
   void partition(const ClusterTree& rows, const ClusterTree& cols, int r, int c);
   // f(begin, len, block index, offset of the leaf in the block) for every row leaf (positions
   // begin..begin+len-1) and every block over it: the leaves in parallel (each owns its rows), the

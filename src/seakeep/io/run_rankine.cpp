@@ -411,7 +411,7 @@ SpeedSolution assemble_speed(const RankineSetup& s, const RestoringAtSpeed& sp, 
 // The linear solves of a speed for run.json: the path taken (per unit), the largest memory of
 // the influence blocks and, on the compressed path, GMRES iterations and residuals per unit
 // and parity (y-even, y-odd).
-toml::table linear_solver_report(const SpeedSolution& s) {
+toml::table linear_solver_report(const SpeedSolution& s, const frequency::LinearSolverOptions& options) {
   const char* method = s.compressed_units == 0 ? "dense" : s.dense_units == 0 ? "compressed" : "mixed";
   toml::table t{{"method", method},
                 {"dense_units", static_cast<int64_t>(s.dense_units)},
@@ -424,12 +424,14 @@ toml::table linear_solver_report(const SpeedSolution& s) {
                                        : "one per right-hand side");
     // The near-field preconditioners carry the far-field tail of the second-derivative blocks.
     t.insert("near_field_tail", frequency::LinearSolverOptions{}.near_field_tail);
+    t.insert("block_precision", options.single_precision_blocks() ? "single" : "double");
     t.insert("gmres", s.gmres);
   }
   return t;
 }
 
-toml::table speed_report(const RestoringAtSpeed& sp, const SpeedSolution& s) {
+toml::table speed_report(const RestoringAtSpeed& sp, const SpeedSolution& s,
+                         const frequency::LinearSolverOptions& options) {
   toml::table condition{{"kind", s.condition.name()}, {"reason", s.condition.reason}};
   if (s.condition.beach()) {
     condition.insert("beach_width_wavelengths", s.condition.condition.beach_width);
@@ -440,7 +442,7 @@ toml::table speed_report(const RestoringAtSpeed& sp, const SpeedSolution& s) {
                      {"radiation_condition", condition},
                      {"free_surface_panels", toml::array{static_cast<int64_t>(s.min_fs_panels), static_cast<int64_t>(s.max_fs_panels)}},
                      {"encounter_frequencies", static_cast<int64_t>(s.n_frequencies)},
-                     {"linear_solver", linear_solver_report(s)},
+                     {"linear_solver", linear_solver_report(s, options)},
                      {"timings_s", toml::table{{"influence_build", s.build_seconds},
                                                {"assembly", s.timings.assembly},
                                                {"factorization", s.timings.factorization},
@@ -655,7 +657,7 @@ SolverStage run_rankine(const Case& c, const PreparedHull& p, const std::vector<
     }
     try {
       SpeedSolution solution = assemble_speed(setup, sp, conditions[k], defs, speed_results);
-      speed_reports.push_back(speed_report(sp, solution));
+      speed_reports.push_back(speed_report(sp, solution, linear_solver_options(c.solver)));
       coefficients.push_back(std::move(solution.coefficients));
     } catch (...) {
       std::throw_with_nested(Error("Rankine solver at Fr " + format_double(sp.froude) + " (U = " +

@@ -15,6 +15,11 @@
 #include <cmath>
 #include <cstddef>
 #include <utility>
+#include <vector>
+
+#ifdef SEAKEEP_WITH_OPENMP
+#include <omp.h>
+#endif
 
 namespace seakeep::linalg {
 
@@ -47,10 +52,41 @@ void require_rows(const MatrixXc& x, Eigen::Index n, const char* who) {
 
 namespace detail {
 
-// Exposes the stored entries of the combined L\U factor, which IncompleteLUT keeps protected.
+// Exposes the combined L\U factor and the permutation, which IncompleteLUT keeps protected.
 class Ilut : public Eigen::IncompleteLUT<std::complex<double>> {
  public:
   [[nodiscard]] Eigen::Index factor_nonzeros() const { return m_lu.nonZeros(); }
+
+  // x = (the factors)^-1 b for the columns of b at once: Eigen's solve sweeps the factor once
+  // per column, and the sweeps are memory bound, so one sweep for all columns is that much
+  // cheaper. Each column gets Eigen's arithmetic in Eigen's order (the same bits): row i of the
+  // factor holds L's entries (col < i), then the pivot, then U's entries (col > i).
+  void solve_columns(const MatrixXc& b, MatrixXc& x) const {
+    using RowMajorXc = Eigen::Matrix<std::complex<double>, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    const Eigen::Index n = m_lu.rows(), r = b.cols();
+    RowMajorXc w = m_Pinv * b;
+    const int* outer = m_lu.outerIndexPtr();
+    const int* inner = m_lu.innerIndexPtr();
+    const std::complex<double>* value = m_lu.valuePtr();
+    std::vector<std::complex<double>> t(static_cast<std::size_t>(r));
+    std::vector<int> pivot(static_cast<std::size_t>(n));
+    for (Eigen::Index i = 0; i < n; ++i) {  // unit lower: rows in order
+      std::copy_n(w.row(i).data(), r, t.data());
+      int k = outer[i];
+      for (; k < outer[i + 1] && inner[k] != i; ++k)
+        for (Eigen::Index c = 0; c < r; ++c) t[static_cast<std::size_t>(c)] -= value[k] * w(inner[k], c);
+      pivot[static_cast<std::size_t>(i)] = k;
+      std::copy_n(t.data(), r, w.row(i).data());
+    }
+    for (Eigen::Index i = n - 1; i >= 0; --i) {  // upper: rows backwards
+      std::copy_n(w.row(i).data(), r, t.data());
+      const int d = pivot[static_cast<std::size_t>(i)];
+      for (int k = d + 1; k < outer[i + 1]; ++k)
+        for (Eigen::Index c = 0; c < r; ++c) t[static_cast<std::size_t>(c)] -= value[k] * w(inner[k], c);
+      for (Eigen::Index c = 0; c < r; ++c) w(i, c) = t[static_cast<std::size_t>(c)] / value[d];
+    }
+    x = m_P * w;
+  }
 };
 
 }  // namespace detail
@@ -270,15 +306,22 @@ IncompleteLutPreconditioner::IncompleteLutPreconditioner(const SparseMatrixXc& s
 void IncompleteLutPreconditioner::apply(const MatrixXc& x, MatrixXc& y) const {
   require_rows(x, impl_->n, "IncompleteLutPreconditioner");
   // The triangular solves are sequential within a column, so the columns (the right-hand sides
-  // GMRES carries together) go to the threads; each column's arithmetic is the same on any count.
+  // GMRES carries together) are split in one group per thread, each group solved in one sweep of
+  // the factor; each column's arithmetic is the same on any count.
   MatrixXc out(x.rows(), x.cols());  // y may alias x
-  const auto n_columns = static_cast<std::ptrdiff_t>(x.cols());
+  const Eigen::Index n_columns = x.cols();
+  Eigen::Index n_groups = 1;
 #ifdef SEAKEEP_WITH_OPENMP
-  const bool parallel = n_columns > 1 && static_cast<double>(impl_->report.factor_nonzeros) *
-                                             static_cast<double>(n_columns) >= threaded_apply_work;
-#pragma omp parallel for schedule(dynamic, 1) if (parallel)
+  if (static_cast<double>(impl_->report.factor_nonzeros) * static_cast<double>(n_columns) >= threaded_apply_work)
+    n_groups = std::min<Eigen::Index>(n_columns, omp_get_max_threads());
+#pragma omp parallel for schedule(static, 1) if (n_groups > 1)
 #endif
-  for (std::ptrdiff_t c = 0; c < n_columns; ++c) out.col(c) = impl_->ilut.solve(x.col(c));
+  for (Eigen::Index g = 0; g < n_groups; ++g) {
+    const Eigen::Index begin = g * n_columns / n_groups, end = (g + 1) * n_columns / n_groups;
+    MatrixXc part;
+    impl_->ilut.solve_columns(x.middleCols(begin, end - begin), part);
+    out.middleCols(begin, end - begin) = part;
+  }
   y = std::move(out);
 }
 

@@ -106,13 +106,56 @@ TEST(HMatrix, ApplyEqualsTheStoredMatrixAndIsRepeatable) {
   }
 }
 
+TEST(HMatrix, SinglePrecisionStorageHalvesTheBytesWithinTheTolerance) {
+  // Float storage rounds each stored entry by 2^-24 relative: at tolerance 1e-4 the error against
+  // the exact kernel must stay within the double-precision bound, the blocks and ranks be the same,
+  // the bytes half, and the products (in double) equal the stored matrix's.
+  const auto targets = sheet(64, 16, 0.01, 1);
+  const auto sources = sheet(64, 16, 0.0, 2);
+  const Kernel kernel{&targets, &sources};
+  const ClusterTree rows(targets, 32), cols(sources, 32);
+  const HMatrixOptions options{.tolerance = 1e-4, .eta = 2.0, .min_low_rank_size = 16};
+  HMatrixOptions single_options = options;
+  single_options.single_precision = true;
+  const HMatrix wide(rows, cols, 2, kernel, options), single(rows, cols, 2, kernel, single_options);
+  EXPECT_EQ(single.stats().entry_bytes, 4u);
+  EXPECT_EQ(single.stats().dense_entries, wide.stats().dense_entries);
+  EXPECT_EQ(single.stats().low_rank_entries, wide.stats().low_rank_entries);
+  EXPECT_EQ(2 * single.stats().bytes(), wide.stats().bytes());
+  std::mt19937 rng(6);
+  std::normal_distribution<double> normal;
+  MatrixXd x(single.n_cols(), 3);
+  for (Index i = 0; i < x.size(); ++i) x.data()[i] = normal(rng);
+  std::vector<MatrixXd> y;
+  single.apply(x, y);
+  for (int c = 0; c < 2; ++c) {
+    const MatrixXd exact = dense(kernel, c), stored = single.to_dense(c);
+    EXPECT_LT((stored - exact).norm() / exact.norm(), 3.0 * options.tolerance) << "component " << c;
+    // The rounding alone: within a few 2^-24 of the double-precision blocks.
+    EXPECT_LT((stored - wide.to_dense(c)).norm() / exact.norm(), 3e-7) << "component " << c;
+    const MatrixXd expected = stored * x;
+    EXPECT_LT((y[static_cast<std::size_t>(c)] - expected).norm(), 1e-12 * expected.norm()) << "component " << c;
+  }
+  // The dense blocks handed to preconditioners are the stored (rounded) entries.
+  std::size_t seen = 0;
+  single.for_each_dense_block([&](std::span<const Index> r, std::span<const Index> k, std::span<const MatrixXd> blocks) {
+    ASSERT_EQ(blocks.size(), 2u);
+    EXPECT_EQ(blocks[0].rows(), static_cast<Index>(r.size()));
+    EXPECT_EQ(blocks[0].cols(), static_cast<Index>(k.size()));
+    EXPECT_EQ(static_cast<double>(static_cast<float>(blocks[1](0, 0))), blocks[1](0, 0));
+    ++seen;
+  });
+  EXPECT_EQ(seen, single.stats().dense_blocks);
+}
+
 TEST(HMatrix, AggregatedProductEqualsTheStoredMatrixTimesTheAggregation) {
   // Columns grouped in strips of the sheet (aggregates straddle the column clusters), and one
   // aggregate of a single column: K P from the blocks equals the stored matrix times P.
   const auto targets = sheet(60, 15, 0.02, 8);
   const auto sources = sheet(50, 15, 0.0, 9);
   const Kernel kernel{&targets, &sources};
-  const HMatrix h(ClusterTree(targets, 24), ClusterTree(sources, 24), 2, kernel, {.tolerance = 1e-7});
+  const HMatrix h(ClusterTree(targets, 24), ClusterTree(sources, 24), 2, kernel,
+                  {.tolerance = 1e-6, .single_precision = true});
   std::vector<Index> aggregate(sources.size());
   Index n_aggregates = 1;  // aggregate 0: column 0 alone
   for (std::size_t j = 1; j < sources.size(); ++j) {

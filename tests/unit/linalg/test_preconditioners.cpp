@@ -13,6 +13,7 @@
 
 #include "seakeep/core/error.hpp"
 
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseLU>
 #include <gtest/gtest.h>
 
@@ -160,7 +161,7 @@ TEST_F(Preconditioned, IncompleteLutCutsTheIterationCount) {
 TEST_F(Preconditioned, IncompleteLutAppliesEachColumnAsAlone) {
   // Eight uncoupled copies of the test matrix: a factor large enough (>= 262 144 entries, times 4
   // columns >= the 2^20 multiply-adds from which an apply is threaded) that the columns of a block
-  // are solved on several threads. Each must be exactly its own solve, so
+  // are solved in groups on several threads. Each must be exactly its own solve, so
   // results do not depend on how many right-hand sides GMRES carries or on the thread count.
   constexpr int copies = 8;
   std::vector<Eigen::Triplet<Complex>> t;
@@ -174,10 +175,17 @@ TEST_F(Preconditioned, IncompleteLutAppliesEachColumnAsAlone) {
   const MatrixXc x = random_block(copies * n, 4, 5);
   MatrixXc together;
   ilut.apply(x, together);
+  // The block sweep does each column's arithmetic in the order of Eigen's own solve: the same bits.
+  Eigen::IncompleteLUT<Complex> eigen;
+  eigen.setDroptol(1e-4);
+  eigen.setFillfactor(10);
+  eigen.compute(big);
   for (Index c = 0; c < x.cols(); ++c) {
     MatrixXc alone;
     ilut.apply(x.col(c), alone);
     EXPECT_EQ((together.col(c) - alone).cwiseAbs().maxCoeff(), 0.0) << "column " << c;
+    const Eigen::VectorXcd reference = eigen.solve(x.col(c));
+    EXPECT_EQ((together.col(c) - reference).cwiseAbs().maxCoeff(), 0.0) << "column " << c << " against Eigen";
   }
   EXPECT_TRUE(together.allFinite());
   EXPECT_GT((together - x).norm(), 0.1 * x.norm()) << "M^-1 is not the identity";
