@@ -30,17 +30,12 @@ constexpr double negligible = 1e-13;
 // taken as zero in the block.
 constexpr int zero_row_tries = 3;
 
-// y += a x and y = a x through the blocked kernel (block_product.hpp): Eigen's GEMM would pack a,
+// y += a x through the blocked kernel (block_product.hpp): Eigen's GEMM would pack a,
 // the large operand, on every call, tripling the memory traffic of a memory-bound product.
 template <class A, class X, class Y>
 void add_product(const A& a, const X& x, Y&& y) {
   add_block_product(a.data(), a.outerStride(), a.rows(), a.cols(), x.data(), x.outerStride(), x.cols(), y.data(),
                     y.outerStride());
-}
-template <class A, class X>
-void multiply(const A& a, const X& x, MatrixXd& y) {
-  y.setZero(a.rows(), x.cols());
-  add_product(a, x, y);
 }
 
 // The rows and columns of one block, evaluated at most once for all components.
@@ -364,8 +359,26 @@ void HMatrix::apply(std::span<const MatrixXd* const> x, std::vector<MatrixXd>& y
     permuted.push_back(std::move(p));
     xp[c] = &permuted.back();
   }
-  // V x of every low-rank block, then each row leaf sums its blocks in a fixed order.
-  std::vector<std::vector<MatrixXd>> vx(blocks_.size());
+  // V x of every low-rank block (all in one buffer, not one allocation per block), then each row
+  // leaf sums its blocks in a fixed order.
+  std::vector<std::size_t> vx_offset(blocks_.size() * nc, 0);
+  std::size_t vx_size = 0;
+  for (std::size_t i = 0; i < blocks_.size(); ++i)
+    if (blocks_[i].low_rank)
+      for (std::size_t c = 0; c < nc; ++c)
+        if (xp[c]) {
+          vx_offset[i * nc + c] = vx_size;
+          vx_size += static_cast<std::size_t>(with_v(blocks_[i], c, [](const auto& v) { return v.rows(); }) * r);
+        }
+  // Kept per thread between calls: at N ~ 50 000 the buffer is ~40 MB, above malloc's largest
+  // mmap threshold, and a fresh one would cost its page faults on every product.
+  // (The OpenMP threads below see the calling thread's buffer through this pointer.)
+  static thread_local std::vector<double> workspace;
+  workspace.assign(vx_size, 0.0);
+  double* const vx = workspace.data();
+  auto vx_of = [&](std::size_t i, std::size_t c, Index rank) {
+    return Eigen::Map<MatrixXd>(vx + vx_offset[i * nc + c], rank, r);
+  };
   const auto n_blocks = static_cast<std::ptrdiff_t>(blocks_.size());
 #ifdef SEAKEEP_WITH_OPENMP
 #pragma omp parallel for schedule(dynamic, 4)
@@ -373,13 +386,11 @@ void HMatrix::apply(std::span<const MatrixXd* const> x, std::vector<MatrixXd>& y
   for (std::ptrdiff_t i = 0; i < n_blocks; ++i) {
     const Block& b = blocks_[static_cast<std::size_t>(i)];
     if (!b.low_rank) continue;
-    auto& out = vx[static_cast<std::size_t>(i)];
-    out.resize(nc);
     for (std::size_t c = 0; c < nc; ++c)
       if (xp[c])
         with_v(b, c, [&](const auto& v) {
-          multiply(v, xp[c]->middleRows(static_cast<Index>(b.col_begin), static_cast<Index>(b.col_end - b.col_begin)),
-                   out[c]);
+          add_product(v, xp[c]->middleRows(static_cast<Index>(b.col_begin), static_cast<Index>(b.col_end - b.col_begin)),
+                      vx_of(static_cast<std::size_t>(i), c, v.rows()));
         });
   }
   std::vector<MatrixXd> yp(nc);
@@ -392,7 +403,7 @@ void HMatrix::apply(std::span<const MatrixXd* const> x, std::vector<MatrixXd>& y
       auto target = yp[c].middleRows(static_cast<Index>(begin), len);
       with_u(b, c, [&](const auto& u) {
         if (b.low_rank)
-          add_product(u.middleRows(offset, len), vx[i][c], target);
+          add_product(u.middleRows(offset, len), vx_of(i, c, u.cols()), target);
         else
           add_product(u.middleRows(offset, len),
                       xp[c]->middleRows(static_cast<Index>(b.col_begin), static_cast<Index>(b.col_end - b.col_begin)),
