@@ -62,28 +62,58 @@ class Ilut : public Eigen::IncompleteLUT<std::complex<double>> {
   // cheaper. Each column gets Eigen's arithmetic in Eigen's order (the same bits): row i of the
   // factor holds L's entries (col < i), then the pivot, then U's entries (col > i).
   void solve_columns(const MatrixXc& b, MatrixXc& x) const {
-    using RowMajorXc = Eigen::Matrix<std::complex<double>, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-    const Eigen::Index n = m_lu.rows(), r = b.cols();
-    RowMajorXc w = m_Pinv * b;
+    switch (b.cols()) {
+      case 1: sweep<1>(b, x); break;
+      case 2: sweep<2>(b, x); break;
+      case 3: sweep<3>(b, x); break;
+      case 4: sweep<4>(b, x); break;
+      default:
+        for (Eigen::Index c = 0; c < b.cols(); c += 4) {
+          MatrixXc part;
+          solve_columns(b.middleCols(c, std::min<Eigen::Index>(4, b.cols() - c)), part);
+          if (c == 0) x.resize(b.rows(), b.cols());
+          x.middleCols(c, part.cols()) = part;
+        }
+    }
+  }
+
+ private:
+  // The sweeps for R columns, with the complex products written out, (a + bi)(c + di) =
+  // (ac - bd) + (ad + bc)i as std::complex computes them, on a fixed-size row the compiler keeps
+  // in registers.
+  template <int R>
+  void sweep(const MatrixXc& b, MatrixXc& x) const {
+    using Rows = Eigen::Matrix<std::complex<double>, Eigen::Dynamic, R, R == 1 ? Eigen::ColMajor : Eigen::RowMajor>;
+    const Eigen::Index n = m_lu.rows();
+    Rows w = m_Pinv * b;
+    double* wd = reinterpret_cast<double*>(w.data());
     const int* outer = m_lu.outerIndexPtr();
     const int* inner = m_lu.innerIndexPtr();
-    const std::complex<double>* value = m_lu.valuePtr();
-    std::vector<std::complex<double>> t(static_cast<std::size_t>(r));
+    const double* value = reinterpret_cast<const double*>(m_lu.valuePtr());
     std::vector<int> pivot(static_cast<std::size_t>(n));
+    auto subtract = [&](double* t, int k) {
+      const double vr = value[2 * k], vi = value[2 * k + 1];
+      const double* wj = wd + 2 * R * static_cast<std::ptrdiff_t>(inner[k]);
+      for (int c = 0; c < R; ++c) {
+        t[2 * c] -= vr * wj[2 * c] - vi * wj[2 * c + 1];
+        t[2 * c + 1] -= vr * wj[2 * c + 1] + vi * wj[2 * c];
+      }
+    };
     for (Eigen::Index i = 0; i < n; ++i) {  // unit lower: rows in order
-      std::copy_n(w.row(i).data(), r, t.data());
+      double t[2 * R];
+      std::copy_n(wd + 2 * R * i, 2 * R, t);
       int k = outer[i];
-      for (; k < outer[i + 1] && inner[k] != i; ++k)
-        for (Eigen::Index c = 0; c < r; ++c) t[static_cast<std::size_t>(c)] -= value[k] * w(inner[k], c);
+      for (; k < outer[i + 1] && inner[k] != i; ++k) subtract(t, k);
       pivot[static_cast<std::size_t>(i)] = k;
-      std::copy_n(t.data(), r, w.row(i).data());
+      std::copy_n(t, 2 * R, wd + 2 * R * i);
     }
     for (Eigen::Index i = n - 1; i >= 0; --i) {  // upper: rows backwards
-      std::copy_n(w.row(i).data(), r, t.data());
+      double t[2 * R];
+      std::copy_n(wd + 2 * R * i, 2 * R, t);
       const int d = pivot[static_cast<std::size_t>(i)];
-      for (int k = d + 1; k < outer[i + 1]; ++k)
-        for (Eigen::Index c = 0; c < r; ++c) t[static_cast<std::size_t>(c)] -= value[k] * w(inner[k], c);
-      for (Eigen::Index c = 0; c < r; ++c) w(i, c) = t[static_cast<std::size_t>(c)] / value[d];
+      for (int k = d + 1; k < outer[i + 1]; ++k) subtract(t, k);
+      const std::complex<double> p(value[2 * d], value[2 * d + 1]);
+      for (int c = 0; c < R; ++c) w(i, c) = std::complex<double>(t[2 * c], t[2 * c + 1]) / p;
     }
     x = m_P * w;
   }
