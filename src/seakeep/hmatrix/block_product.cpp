@@ -7,7 +7,7 @@
 
 // One clone per instruction set, picked at load time (GCC's function multiversioning).
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(SEAKEEP_NO_TARGET_CLONES)
-#define SEAKEEP_TARGET_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#define SEAKEEP_TARGET_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define SEAKEEP_TARGET_CLONES
 #endif
@@ -18,39 +18,45 @@ namespace {
 
 using Eigen::Index;
 
-// Four doubles (one AVX register, two SSE registers in the baseline clone).
+// Eight and four doubles: one AVX-512 or AVX register (two or four SSE registers in the
+// baseline clone).
+using Double8 = double __attribute__((vector_size(64)));
 using Double4 = double __attribute__((vector_size(32)));
+using Float8 = float __attribute__((vector_size(32)));
 using Float4 = float __attribute__((vector_size(16)));
 
 // (Out parameters: a vector return value would change the baseline clone's ABI.)
-[[gnu::always_inline]] inline void load4(const double* p, Double4& v) { __builtin_memcpy(&v, p, sizeof v); }
-[[gnu::always_inline]] inline void load4(const float* p, Double4& v) {
+template <class V>
+[[gnu::always_inline]] inline void load(const double* p, V& v) {
+  __builtin_memcpy(&v, p, sizeof v);
+}
+[[gnu::always_inline]] inline void load(const float* p, Double8& v) {
+  Float8 f;
+  __builtin_memcpy(&f, p, sizeof f);
+  v = __builtin_convertvector(f, Double8);
+}
+[[gnu::always_inline]] inline void load(const float* p, Double4& v) {
   Float4 f;
   __builtin_memcpy(&f, p, sizeof f);
   v = __builtin_convertvector(f, Double4);
 }
 
-// y(0:4 MB, 0:NC) += a(0:4 MB, 0:n) x(0:n, 0:NC) with the tile of y in registers.
-template <int MB, int NC, class T>
+// y(0:L, 0:NC) += a(0:L, 0:n) x(0:n, 0:NC), L = the lanes of V, with the tile of y in registers.
+template <class V, int NC, class T>
 [[gnu::always_inline]] inline void tile(const T* a, Index lda, Index n, const double* x, Index ldx, double* y,
                                         Index ldy) {
-  Double4 acc[NC][MB] = {};
+  V acc[NC] = {};
   for (Index j = 0; j < n; ++j) {
-    const T* aj = a + j * lda;
-    Double4 aji[MB];
-    for (int i = 0; i < MB; ++i) load4(aj + 4 * i, aji[i]);
-    for (int c = 0; c < NC; ++c) {
-      const double xc = x[c * ldx + j];
-      for (int i = 0; i < MB; ++i) acc[c][i] += aji[i] * xc;
-    }
+    V aj;
+    load(a + j * lda, aj);
+    for (int c = 0; c < NC; ++c) acc[c] += aj * x[c * ldx + j];
   }
-  for (int c = 0; c < NC; ++c)
-    for (int i = 0; i < MB; ++i) {
-      Double4 yc;
-      load4(y + c * ldy + 4 * i, yc);
-      yc += acc[c][i];
-      __builtin_memcpy(y + c * ldy + 4 * i, &yc, sizeof yc);
-    }
+  for (int c = 0; c < NC; ++c) {
+    V yc;
+    load(y + c * ldy, yc);
+    yc += acc[c];
+    __builtin_memcpy(y + c * ldy, &yc, sizeof yc);
+  }
 }
 
 // The rows left over from the tiles, one by one.
@@ -69,7 +75,7 @@ template <int NC, class T>
 [[gnu::always_inline]] inline void last_rows(const T* a, Index lda, Index n, const double* x, Index ldx, double* y,
                                              Index ldy, int keep) {
   double tail[NC * 4] = {};
-  tile<1, NC>(a, lda, n, x, ldx, tail, 4);
+  tile<Double4, NC>(a, lda, n, x, ldx, tail, 4);
   for (int c = 0; c < NC; ++c)
     for (int i = 4 - keep; i < 4; ++i) y[c * ldy + i] += tail[c * 4 + i];
 }
@@ -78,9 +84,9 @@ template <int NC, class T>
 [[gnu::always_inline]] inline void columns(const T* a, Index lda, Index m, Index n, const double* x, Index ldx,
                                            double* y, Index ldy) {
   Index i = 0;
-  for (; i + 8 <= m; i += 8) tile<2, NC>(a + i, lda, n, x, ldx, y + i, ldy);
+  for (; i + 8 <= m; i += 8) tile<Double8, NC>(a + i, lda, n, x, ldx, y + i, ldy);
   if (i + 4 <= m) {
-    tile<1, NC>(a + i, lda, n, x, ldx, y + i, ldy);
+    tile<Double4, NC>(a + i, lda, n, x, ldx, y + i, ldy);
     i += 4;
   }
   if (i < m && m >= 4) {
