@@ -98,7 +98,8 @@ const std::vector<KeySpec>& keys() {
        {"auto", "dense", "compressed"}},
       {"solver", "auto_limit", K::integer, B::at_least_one, "6000", "unknowns per parity above which auto compresses"},
       {"solver", "compression_tolerance", K::number, B::positive, "1e-6",
-       "relative ACA error of each far-field block of the compressed path [-], below 1e-2"},
+       "relative ACA error of each far-field block of the compressed path [-], below 1e-2; from 1e-6 up the blocks "
+       "are stored in float"},
       {"solver", "gmres_tolerance", K::number, B::positive, "1e-8", "relative GMRES residual of each right-hand side [-]"},
       {"solver", "gmres_max_iterations", K::integer, B::at_least_one, "600",
        "GMRES iterations before the frequency fails (reported with its residual)"},
