@@ -13,14 +13,15 @@
 // Counters: bytes_per_second = stored block bytes over the product time; stream_ratio = the
 // product time over the time to read the same bytes (sum of a float array on the same threads).
 
+#include "../../tests/unit/hmatrix/point_sheet.hpp"
 #include "../threads.hpp"
 #include "seakeep/hmatrix/hmatrix.hpp"
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
-#include <numeric>
 #include <random>
 #include <vector>
 
@@ -34,21 +35,9 @@ using seakeep::hmatrix::HMatrix;
 using seakeep::hmatrix::HMatrixOptions;
 using Clock = std::chrono::steady_clock;
 
-std::vector<Box> sheet(int nx, int ny, double z, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
-  std::vector<Box> out;
-  for (int i = 0; i < nx; ++i)
-    for (int j = 0; j < ny; ++j) {
-      Box b;
-      b.extend(Eigen::Vector3d((i + 0.5 + jitter(rng)) * 4.0 / nx, (j + 0.5 + jitter(rng)) * 1.5 / ny, z));
-      out.push_back(b);
-    }
-  return out;
-}
-
 const HMatrix& matrix(bool single) {
-  static const std::vector<Box> targets = sheet(128, 48, 0.01, 1), sources = sheet(128, 48, 0.0, 2);
+  using seakeep::hmatrix::testing::point_sheet;
+  static const std::vector<Box> targets = point_sheet(128, 48, 0.01, 1, 1.5), sources = point_sheet(128, 48, 0.0, 2, 1.5);
   auto kernel = [](std::span<const Index> rows, std::span<const Index> cols, std::span<MatrixXd> out) {
     for (std::size_t a = 0; a < rows.size(); ++a)
       for (std::size_t b = 0; b < cols.size(); ++b) {

@@ -8,6 +8,7 @@
 
 #include "seakeep/core/error.hpp"
 #include "seakeep/hmatrix/hmatrix.hpp"
+#include "point_sheet.hpp"
 
 #include <gtest/gtest.h>
 
@@ -22,19 +23,7 @@ namespace {
 using Eigen::Index;
 using Eigen::MatrixXd;
 
-// Points on a wavy sheet 0 <= x <= 4, 0 <= y <= 1, spaced about h: a free surface.
-std::vector<Box> sheet(int nx, int ny, double dz, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
-  std::vector<Box> out;
-  for (int i = 0; i < nx; ++i)
-    for (int j = 0; j < ny; ++j) {
-      Box b;
-      b.extend(Vec3((i + 0.5 + jitter(rng)) * 4.0 / nx, (j + 0.5 + jitter(rng)) / ny, dz));
-      out.push_back(b);
-    }
-  return out;
-}
+std::vector<Box> sheet(int nx, int ny, double dz, unsigned seed) { return testing::point_sheet(nx, ny, dz, seed); }
 
 // Component 0: 1/r; component 1: d/dx (1/r) = -(x - x') / r^3. The targets sit 0.01 above the
 // sources, so the kernel is large but finite on the diagonal.
