@@ -30,8 +30,8 @@ constexpr double negligible = 1e-13;
 // taken as zero in the block.
 constexpr int zero_row_tries = 3;
 
-// y += a x through the blocked kernel (block_product.hpp): Eigen's GEMM would pack a,
-// the large operand, on every call, tripling the memory traffic of a memory-bound product.
+// y += a x through the tiled kernel (block_product.hpp): Eigen's GEMM would pack a, the large
+// operand, on every call.
 template <class A, class X, class Y>
 void add_product(const A& a, const X& x, Y&& y) {
   add_block_product(a.data(), a.outerStride(), a.rows(), a.cols(), x.data(), x.outerStride(), x.cols(), y.data(),

@@ -57,10 +57,10 @@ class Ilut : public Eigen::IncompleteLUT<std::complex<double>> {
  public:
   [[nodiscard]] Eigen::Index factor_nonzeros() const { return m_lu.nonZeros(); }
 
-  // x = (the factors)^-1 b for the columns of b at once: Eigen's solve sweeps the factor once
-  // per column, and the sweeps are memory bound, so one sweep for all columns is that much
-  // cheaper. Each column gets Eigen's arithmetic in Eigen's order (the same bits): row i of the
-  // factor holds L's entries (col < i), then the pivot, then U's entries (col > i).
+  // x = (the factors)^-1 b for the columns of b at once: Eigen's solve sweeps the whole factor
+  // once per column; here one sweep serves all of them. Each column gets Eigen's arithmetic in
+  // Eigen's order (the same bits): row i of the factor holds L's entries (col < i), then the
+  // pivot, then U's entries (col > i).
   void solve_columns(const MatrixXc& b, MatrixXc& x) const {
     switch (b.cols()) {
       case 1: sweep<1>(b, x); break;
