@@ -13,7 +13,7 @@
 // Counters: bytes_per_second = stored block bytes over the product time; stream_ratio = the
 // product time over the time to read the same bytes (sum of a float array on the same threads).
 
-#include "../../tests/unit/hmatrix/point_sheet.hpp"
+#include "../../tests/unit/hmatrix/sheet_kernel.hpp"
 #include "../threads.hpp"
 #include "seakeep/hmatrix/hmatrix.hpp"
 
@@ -21,7 +21,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <memory>
 #include <random>
 #include <vector>
 
@@ -38,21 +37,13 @@ using Clock = std::chrono::steady_clock;
 const HMatrix& matrix(bool single) {
   using seakeep::hmatrix::testing::point_sheet;
   static const std::vector<Box> targets = point_sheet(128, 48, 0.01, 1, 1.5), sources = point_sheet(128, 48, 0.0, 2, 1.5);
-  auto kernel = [](std::span<const Index> rows, std::span<const Index> cols, std::span<MatrixXd> out) {
-    for (std::size_t a = 0; a < rows.size(); ++a)
-      for (std::size_t b = 0; b < cols.size(); ++b) {
-        const Eigen::Vector3d d = targets[static_cast<std::size_t>(rows[a])].lo - sources[static_cast<std::size_t>(cols[b])].lo;
-        const double r = d.norm();
-        out[0](static_cast<Index>(a), static_cast<Index>(b)) = 1.0 / r;
-        out[1](static_cast<Index>(a), static_cast<Index>(b)) = -d.x() / (r * r * r);
-      }
+  static const seakeep::hmatrix::testing::InverseDistanceKernel kernel{&targets, &sources};
+  auto build = [](bool s) {
+    return HMatrix(ClusterTree(targets, 64), ClusterTree(sources, 64), 2, kernel,
+                   HMatrixOptions{.tolerance = 1e-6, .eta = 2.0, .single_precision = s});
   };
-  static const auto build = [&](bool s) {
-    return std::make_unique<HMatrix>(ClusterTree(targets, 64), ClusterTree(sources, 64), 2, kernel,
-                                     HMatrixOptions{.tolerance = 1e-6, .eta = 2.0, .single_precision = s});
-  };
-  static const std::unique_ptr<HMatrix> wide = build(false), narrow = build(true);
-  return single ? *narrow : *wide;
+  static const HMatrix wide = build(false), narrow = build(true);
+  return single ? narrow : wide;
 }
 
 // Seconds to read `bytes` bytes (a float array summed, vectorised, on the current threads), best of 3.

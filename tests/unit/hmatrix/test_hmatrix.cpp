@@ -8,7 +8,7 @@
 
 #include "seakeep/core/error.hpp"
 #include "seakeep/hmatrix/hmatrix.hpp"
-#include "point_sheet.hpp"
+#include "sheet_kernel.hpp"
 
 #include <gtest/gtest.h>
 
@@ -25,22 +25,8 @@ using Eigen::MatrixXd;
 
 std::vector<Box> sheet(int nx, int ny, double dz, unsigned seed) { return testing::point_sheet(nx, ny, dz, seed); }
 
-// Component 0: 1/r; component 1: d/dx (1/r) = -(x - x') / r^3. The targets sit 0.01 above the
-// sources, so the kernel is large but finite on the diagonal.
-struct Kernel {
-  const std::vector<Box>* targets;
-  const std::vector<Box>* sources;
-  std::shared_ptr<std::size_t> calls = std::make_shared<std::size_t>(0);
-  void operator()(std::span<const Index> rows, std::span<const Index> cols, std::span<MatrixXd> out) const {
-    for (std::size_t a = 0; a < rows.size(); ++a)
-      for (std::size_t b = 0; b < cols.size(); ++b) {
-        const Vec3 d = (*targets)[static_cast<std::size_t>(rows[a])].lo - (*sources)[static_cast<std::size_t>(cols[b])].lo;
-        const double r = d.norm();
-        out[0](static_cast<Index>(a), static_cast<Index>(b)) = 1.0 / r;
-        if (out.size() > 1) out[1](static_cast<Index>(a), static_cast<Index>(b)) = -d.x() / (r * r * r);
-      }
-  }
-};
+// The targets sit 0.01 or 0.02 above the sources, so the kernel is large but finite on the diagonal.
+using Kernel = testing::InverseDistanceKernel;
 
 MatrixXd dense(const Kernel& k, int component) {
   const auto m = static_cast<Index>(k.targets->size()), n = static_cast<Index>(k.sources->size());
