@@ -9,8 +9,8 @@
 ///
 /// The product reads each entry of A once for up to four columns of x, keeping an 8 x 4 tile of
 /// y in registers. It is built for the baseline x86-64 and, where the compiler can, also for
-/// x86-64-v3 (AVX2 with FMA), chosen when the program starts: the two may differ in the last
-/// bits; one machine always gives the same.
+/// x86-64-v3 (AVX2 with FMA) and x86-64-v4 (AVX-512), one chosen when the program starts: they
+/// may differ in the last bits; one machine always gives the same.
 
 #pragma once
 
