@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 
 namespace seakeep::baseflow {
 
@@ -25,6 +26,14 @@ constexpr int inflection_samples_per_sqrt_area = 8;
 constexpr double surface_fit_radius = 1.6;  // neighbourhood radius in panel diameters: ~2 rings of neighbours
 constexpr double fit_rank_threshold = 1e-3;         // relative pivot below which the quadratic fit is rank deficient
 constexpr double same_face_cosine = 0.7071;         // neighbours across a chine (> 45 degrees) are left out
+constexpr int surface_fit_degree = 2;
+// Poles (theory: docs/theory/baseflow.md, "m_j at a pole"): a vertex of more panels than this,
+// fitted by a cubic over this radius in panel diameters (the RMS of m1 on the sphere at 20 x 10
+// is 0.016 at 4, 0.018 at 3, 0.045 at 2.2; a quadratic there gives 0.05-0.08).
+constexpr int pole_valence = 8;
+constexpr double pole_fit_radius = 4.0;
+constexpr int pole_fit_degree = 3;
+constexpr double vertex_match_tolerance = 1e-9;  // of the largest panel diameter
 
 Eigen::Matrix3d component_matrix(const std::array<double, 6>& c) {
   Eigen::Matrix3d h;
@@ -106,12 +115,36 @@ std::vector<Eigen::Matrix3d> thesis_extrapolation(const DoubleBodyFlow& flow) {
   return out;
 }
 
-// One point of the whole hull surface (mirror images included): centroid, normal, W there.
+// One point of the whole hull surface (mirror images included): centroid, normal, W there, and
+// whether its panel touches a pole.
 struct SurfacePoint {
   Vec3 centroid, normal, velocity;
+  bool at_pole;
 };
 
-std::vector<SurfacePoint> whole_surface(const DoubleBodyFlow& flow, const std::vector<FieldValue>& averages) {
+// Panels that touch a pole: a vertex shared by more than pole_valence panels of the whole hull
+// (a quadrilateral grid has 4 per vertex, a triangulation about 6). On a body of revolution the
+// fan of thin triangles round the axis is such a pole.
+std::vector<bool> pole_panels(const mesh::PanelMesh& m) {
+  double size = 0.0;
+  for (const auto& p : m.panels()) size = std::max(size, p.diameter());
+  const double tolerance = vertex_match_tolerance * size;
+  auto key = [&](const Vec3& v) {
+    return std::array<long long, 3>{std::llround(v.x() / tolerance), std::llround(v.y() / tolerance), std::llround(v.z() / tolerance)};
+  };
+  const bool port = m.has_port_starboard_symmetry();
+  std::map<std::array<long long, 3>, int> valence;
+  for (const auto& p : m.panels())
+    for (std::size_t c = 0; c < p.n_vertices(); ++c)
+      valence[key(p.vertex(c))] += (port && std::abs(p.vertex(c).y()) <= tolerance) ? 2 : 1;  // with its mirror image
+  std::vector<bool> out(m.n_panels(), false);
+  for (std::size_t i = 0; i < m.n_panels(); ++i)
+    for (std::size_t c = 0; c < m.panel(i).n_vertices(); ++c)
+      if (valence[key(m.panel(i).vertex(c))] > pole_valence) out[i] = true;
+  return out;
+}
+
+std::vector<SurfacePoint> whole_surface(const DoubleBodyFlow& flow, const std::vector<FieldValue>& averages, const std::vector<bool>& at_pole) {
   const mesh::PanelMesh& m = flow.hull();
   const bool port = m.has_port_starboard_symmetry();
   const bool below = flow.solver().images().z_mirror;
@@ -123,21 +156,94 @@ std::vector<SurfacePoint> whole_surface(const DoubleBodyFlow& flow, const std::v
       for (const double sz : {1.0, -1.0}) {
         if (sz < 0 && !below) continue;
         const Vec3 s(1.0, sy, sz);
-        out.push_back({p.centroid().cwiseProduct(s), p.normal().cwiseProduct(s), averages[i].velocity.cwiseProduct(s)});
+        out.push_back({p.centroid().cwiseProduct(s), p.normal().cwiseProduct(s), averages[i].velocity.cwiseProduct(s), at_pole[i]});
       }
     }
   }
   return out;
 }
 
-// H from surface derivatives of W (docs/theory/baseflow.md): on the hull H t_a = dW/ds_a, and
-// since W.n = 0 and H is trace-free, H n = (n.dW/ds_1) t1 + (n.dW/ds_2) t2 - (t1.dW/ds_1 + t2.dW/ds_2) n.
-// dW/ds_a come from a weighted quadratic least-squares fit of W over the nearest panels of the
-// same smooth face (normals within 45 degrees), in the panel's tangent coordinates.
+// Exponents (of s1, s2) of the polynomial fit of total degree `degree`, constant term first,
+// then s1, s2.
+std::vector<std::array<int, 2>> fit_exponents(int degree) {
+  std::vector<std::array<int, 2>> out;
+  for (int d = 0; d <= degree; ++d)
+    for (int a = d; a >= 0; --a) out.push_back({a, d - a});
+  return out;
+}
+
+// H at panel p from a weighted least-squares fit, in the panel's tangent coordinates, of W and of
+// the height of the surface above the panel's plane over the points `near` of `surface`.
+// Falls to lower degrees where the points cannot support the fit (all on one circle, say).
+Eigen::Matrix3d fitted_gradient(const mesh::Panel& p, const std::vector<SurfacePoint>& surface, const std::vector<std::size_t>& near,
+                                double scale, int degree) {
+  const Vec3 &t1 = p.tangent1(), &t2 = p.tangent2(), &nn = p.normal();
+  const auto k = static_cast<Eigen::Index>(near.size());
+  Eigen::MatrixXd c;
+  for (int d = degree; d >= 1; --d) {
+    const auto exponents = fit_exponents(d);
+    const auto terms = static_cast<Eigen::Index>(exponents.size());
+    Eigen::MatrixXd a(k, terms);
+    Eigen::MatrixXd b(k, 4);  // W and the height ζ of the neighbour above the panel's plane
+    for (Eigen::Index r = 0; r < k; ++r) {
+      const SurfacePoint& sp = surface[near[static_cast<std::size_t>(r)]];
+      const Vec3 offset = sp.centroid - p.centroid();
+      const double s1 = t1.dot(offset) / scale, s2 = t2.dot(offset) / scale;
+      const double weight = 1.0 / (1.0 + 4.0 * (s1 * s1 + s2 * s2));
+      for (Eigen::Index j = 0; j < terms; ++j)
+        a(r, j) = weight * std::pow(s1, exponents[static_cast<std::size_t>(j)][0]) * std::pow(s2, exponents[static_cast<std::size_t>(j)][1]);
+      b.block(r, 0, 1, 3) = weight * sp.velocity.transpose();
+      b(r, 3) = weight * nn.dot(offset) / scale;
+    }
+    if (d == 1) {
+      c = a.colPivHouseholderQr().solve(b);
+      break;
+    }
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
+    qr.setThreshold(fit_rank_threshold);
+    if (qr.rank() == terms) {
+      c = qr.solve(b);
+      break;
+    }
+  }
+  // The fitted derivatives follow the surface through the neighbours, whose tangents are
+  // T_a = t_a + (dζ/ds_a) n, not the panel's own t_a: H T_a = dW/ds_a. The two differ by the
+  // tilt of the panel against that surface (a pole triangle's plane, say), a first-order error
+  // in H n that does not shrink with the mesh. Orthonormal e1, e2 span T_1, T_2; e3 is normal;
+  // H symmetric and trace-free give H e3.
+  const Vec3 g1 = c.block(1, 0, 1, 3).transpose() / scale, g2 = c.block(2, 0, 1, 3).transpose() / scale;
+  const Vec3 tangent1 = t1 + c(1, 3) * nn, tangent2 = t2 + c(2, 3) * nn;
+  const double l1 = tangent1.norm();
+  const Vec3 e1 = tangent1 / l1, he1 = g1 / l1;
+  const double t2_on_e1 = tangent2.dot(e1);
+  const Vec3 across = tangent2 - t2_on_e1 * e1;
+  const double l2 = across.norm();
+  const Vec3 e2 = across / l2, he2 = (g2 - t2_on_e1 * he1) / l2;
+  const Vec3 e3 = e1.cross(e2);
+  const Vec3 he3 = e3.dot(he1) * e1 + e3.dot(he2) * e2 - (e1.dot(he1) + e2.dot(he2)) * e3;
+  Eigen::Matrix3d local;  // columns H e1, H e2, H e3 in global components
+  local.col(0) = he1;
+  local.col(1) = he2;
+  local.col(2) = he3;
+  Eigen::Matrix3d frame;
+  frame.col(0) = e1;
+  frame.col(1) = e2;
+  frame.col(2) = e3;
+  const Eigen::Matrix3d h = local * frame.transpose();
+  return 0.5 * (h + h.transpose());
+}
+
+// H from surface derivatives of W (docs/theory/baseflow.md): on the hull H T_a = dW/ds_a along
+// the surface's tangents, and H is symmetric and trace-free. dW/ds_a come from the fit above over
+// the panels of the same smooth face (normals within 45 degrees) within a radius of the panel's
+// diameter: quadratic over ~2 rings of neighbours. A panel at a pole is fitted differently: the
+// fan's own W is off by a few per cent (its error does not shrink with the mesh), so its fit
+// leaves the fan out and takes a cubic over a wider disc of the panels round it.
 void surface_fits(const DoubleBodyFlow& flow, std::vector<Vec3>& w, std::vector<Eigen::Matrix3d>& h_out) {
   const mesh::PanelMesh& m = flow.hull();
   const auto averages = flow.panel_averages(influence::Order::velocity);
-  const auto surface = whole_surface(flow, averages);
+  const auto at_pole = pole_panels(m);
+  const auto surface = whole_surface(flow, averages, at_pole);
   w.resize(m.n_panels());
   h_out.resize(m.n_panels());
   const auto n = static_cast<std::ptrdiff_t>(m.n_panels());
@@ -147,50 +253,17 @@ void surface_fits(const DoubleBodyFlow& flow, std::vector<Vec3>& w, std::vector<
   for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     const auto& p = m.panel(i);
-    const Vec3 &t1 = p.tangent1(), &t2 = p.tangent2(), &nn = p.normal();
     // Neighbours within a radius set by the panel's diameter (not the k nearest, which round a
     // pole all lie on one ring and leave the radial derivative undetermined).
-    const double radius = surface_fit_radius * p.diameter();
-    std::vector<std::pair<double, std::size_t>> near;
+    const bool pole = at_pole[i];
+    const double radius = (pole ? pole_fit_radius : surface_fit_radius) * p.diameter();
+    std::vector<std::size_t> near;
     for (std::size_t q = 0; q < surface.size(); ++q) {
-      const double d2 = (surface[q].centroid - p.centroid()).squaredNorm();
-      if (d2 <= radius * radius && surface[q].normal.dot(nn) > same_face_cosine) near.push_back({d2, q});
+      if (pole && surface[q].at_pole) continue;
+      if ((surface[q].centroid - p.centroid()).squaredNorm() <= radius * radius && surface[q].normal.dot(p.normal()) > same_face_cosine)
+        near.push_back(q);
     }
-    const std::size_t k = near.size();
-    const double scale = radius;
-    Eigen::MatrixXd a(static_cast<Eigen::Index>(k), 6);
-    Eigen::MatrixXd b(static_cast<Eigen::Index>(k), 3);
-    for (std::size_t r = 0; r < k; ++r) {
-      const SurfacePoint& sp = surface[near[r].second];
-      const Vec3 d = sp.centroid - p.centroid();
-      const double s1 = t1.dot(d) / scale, s2 = t2.dot(d) / scale;
-      const double weight = 1.0 / (1.0 + 4.0 * (s1 * s1 + s2 * s2));
-      const auto row = static_cast<Eigen::Index>(r);
-      a.row(row) << weight, weight * s1, weight * s2, weight * s1 * s1, weight * s1 * s2, weight * s2 * s2;
-      b.row(row) = weight * sp.velocity.transpose();
-    }
-    // Quadratic fit; where the neighbours cannot support it (all on one circle round a pole, say),
-    // the linear fit over the same points.
-    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
-    qr.setThreshold(fit_rank_threshold);
-    Eigen::MatrixXd c = Eigen::MatrixXd::Zero(6, 3);  // rows: 1, s1, s2, s1², s1 s2, s2²
-    if (qr.rank() == 6) {
-      c = qr.solve(b);
-    } else {
-      c.topRows(3) = a.leftCols(3).colPivHouseholderQr().solve(b);
-    }
-    const Vec3 dw1 = c.row(1).transpose() / scale, dw2 = c.row(2).transpose() / scale;
-    const Vec3 hn = nn.dot(dw1) * t1 + nn.dot(dw2) * t2 - (t1.dot(dw1) + t2.dot(dw2)) * nn;
-    Eigen::Matrix3d local;  // columns H t1, H t2, H n in global components
-    local.col(0) = dw1;
-    local.col(1) = dw2;
-    local.col(2) = hn;
-    Eigen::Matrix3d frame;
-    frame.col(0) = t1;
-    frame.col(1) = t2;
-    frame.col(2) = nn;
-    const Eigen::Matrix3d h = local * frame.transpose();
-    h_out[i] = 0.5 * (h + h.transpose());
+    h_out[i] = fitted_gradient(p, surface, near, radius, pole ? pole_fit_degree : surface_fit_degree);
     w[i] = averages[i].velocity;
   }
 }

@@ -63,22 +63,28 @@ TEST(SphereMTerms, ThesisMethodsAndTheSurfaceFitAgainstTableTab4) {
   // Tab4 "extrap. 1 (9 nodes)" m1 = 0.07942: reproduced within a factor 2 (m2, m3 are not: 0.19
   // against 0.062, dominated by the pole triangles; docs/validation.md).
   EXPECT_NEAR(extrapolated[0] / 0.07942, 1.0, 0.5);
-  // The surface fit beats the thesis's best column on m2, m3 (0.0625) at the same grid.
-  EXPECT_LT(fitted[1], 0.0625);
-  EXPECT_LT(fitted[2], 0.0625);
+  // The surface fit, at the same grid, is at least the 4 times below the thesis's best
+  // column: m1 0.0732 (4-node), m2 and m3 0.0625 (measured 0.0157 and 0.0114; the pole fans,
+  // fitted as docs/theory/baseflow.md says, leave m1 0.045 otherwise).
+  EXPECT_LT(fitted[0], 0.0732 / 4);
+  EXPECT_LT(fitted[1], 0.06248 / 4);
+  EXPECT_LT(fitted[2], 0.06297 / 4);
   // and m4..m6 vanish about the centre for every method's input W (sphere: W x n = 0 exactly).
   EXPECT_LT(fitted[3], 1e-10);
 }
 
-TEST(SphereMTerms, SurfaceFitIsFourTimesBelowTheThesisOnARefinedGrid) {
+TEST(SphereMTerms, SurfaceFitConvergesOnARefinedGrid) {
   const hull::Sphere sphere(1.0, {0, 0, 0});
-  const mesh::PanelMesh m = mesh::mesh_body_of_revolution(sphere, {.panels_length = 40, .panels_girth = 40, .cluster_ends = true});
-  const auto fitted = rms_errors(m, hull_flow(DoubleBodyFlow(m, 1.0, false, Collocation::centroid), MTermMethod::surface_fit), sphere_flow);
-  // Tab4 best m2 and m3: 0.06248 and 0.06297; 4 times lower is 0.0156. (m1 reaches 0.034, twice
-  // below the thesis's 0.0732, not four times: its error sits on the pole triangles.)
-  EXPECT_LT(fitted[1], 0.06248 / 4);
-  EXPECT_LT(fitted[2], 0.06297 / 4);
-  EXPECT_LT(fitted[0], 0.0732 / 2);
+  auto errors = [&](int stations) {
+    const mesh::PanelMesh m = mesh::mesh_body_of_revolution(sphere, {.panels_length = stations, .panels_girth = stations, .cluster_ends = true});
+    return rms_errors(m, hull_flow(DoubleBodyFlow(m, 1.0, false, Collocation::centroid), MTermMethod::surface_fit), sphere_flow);
+  };
+  const auto coarse = errors(20), fine = errors(40);
+  // Measured 0.0157 -> 0.0152 (m1, the pole fans' first-order floor) and 0.0114 -> 0.0082 (m2, m3):
+  // the errors fall with the grid and stay 4 times below the thesis's best column.
+  for (const std::size_t j : {0u, 1u, 2u}) EXPECT_LT(fine[j], coarse[j]) << "m" << j + 1;
+  EXPECT_LT(fine[0], 0.0732 / 4);
+  EXPECT_LT(fine[1], 0.06248 / 4);
 }
 
 TEST(RankineOvoidMTerms, DirectAndSurfaceFitAgainstTableTab5) {
@@ -104,10 +110,13 @@ TEST(RankineOvoidMTerms, DirectAndSurfaceFitAgainstTableTab5) {
   EXPECT_NEAR(direct[0] / 6.355, 1.0, 0.5);
   EXPECT_NEAR(direct[1] / 3.672, 1.0, 0.5);
   EXPECT_NEAR(direct[4] / 1.701, 1.0, 0.5);
-  // Tab5 best (9-node extrapolation): m1 0.6644, m2 0.2836, m5 0.1379: the fit is below all.
-  EXPECT_LT(fitted[0], 0.6644);
-  EXPECT_LT(fitted[1], 0.2836);
-  EXPECT_LT(fitted[4], 0.1379);
+  // Tab5 best (9-node extrapolation): m1 0.6644, m2 0.2836, m5 0.1379. The fit is 3.0, 1.9 and
+  // 2.0 times below at this grid (0.219, 0.150, 0.068), not the 4: its m2 and m5 errors
+  // sit round the noses: a quadratic there misses the field's curvature, a cubic amplifies the
+  // panel solution's own error (docs/validation.md).
+  EXPECT_LT(fitted[0], 0.6644 / 2.5);
+  EXPECT_LT(fitted[1], 0.2836 / 1.5);
+  EXPECT_LT(fitted[4], 0.1379 / 1.5);
   EXPECT_LT(fitted[3], 1e-10) << "m4 = 0 on a body of revolution";
 }
 
