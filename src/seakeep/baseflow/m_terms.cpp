@@ -22,17 +22,10 @@ constexpr int extrapolation_nodes = 9;
 constexpr double inflection_search_c = 3.0;
 constexpr int inflection_samples_per_sqrt_area = 8;
 
-// Surface fit: neighbours per panel and the face criterion.
-constexpr double surface_fit_radius = 1.6;  // neighbourhood radius in panel diameters: ~2 rings of neighbours
-constexpr double fit_rank_threshold = 1e-3;         // relative pivot below which the quadratic fit is rank deficient
+// Surface fit: rank test and the face criterion (degrees and radii: SurfaceFitOptions).
+constexpr double fit_rank_threshold = 1e-3;         // relative pivot below which a fit is rank deficient
 constexpr double same_face_cosine = 0.7071;         // neighbours across a chine (> 45 degrees) are left out
-constexpr int surface_fit_degree = 2;
-// Poles (theory: docs/theory/baseflow.md, "m_j at a pole"): a vertex of more panels than this,
-// fitted by a cubic over this radius in panel diameters (the RMS of m1 on the sphere at 20 x 10
-// is 0.016 at 4, 0.018 at 3, 0.045 at 2.2; a quadratic there gives 0.05-0.08).
-constexpr int pole_valence = 8;
-constexpr double pole_fit_radius = 4.0;
-constexpr int pole_fit_degree = 3;
+constexpr int pole_valence = 8;                     // a vertex of more panels than this is a pole
 constexpr double vertex_match_tolerance = 1e-9;  // of the largest panel diameter
 
 Eigen::Matrix3d component_matrix(const std::array<double, 6>& c) {
@@ -239,7 +232,7 @@ Eigen::Matrix3d fitted_gradient(const mesh::Panel& p, const std::vector<SurfaceP
 // diameter: quadratic over ~2 rings of neighbours. A panel at a pole is fitted differently: the
 // fan's own W is off by a few per cent (its error does not shrink with the mesh), so its fit
 // leaves the fan out and takes a cubic over a wider disc of the panels round it.
-void surface_fits(const DoubleBodyFlow& flow, std::vector<Vec3>& w, std::vector<Eigen::Matrix3d>& h_out) {
+void surface_fits(const DoubleBodyFlow& flow, const SurfaceFitOptions& options, std::vector<Vec3>& w, std::vector<Eigen::Matrix3d>& h_out) {
   const mesh::PanelMesh& m = flow.hull();
   const auto averages = flow.panel_averages(influence::Order::velocity);
   const auto at_pole = pole_panels(m);
@@ -256,14 +249,14 @@ void surface_fits(const DoubleBodyFlow& flow, std::vector<Vec3>& w, std::vector<
     // Neighbours within a radius set by the panel's diameter (not the k nearest, which round a
     // pole all lie on one ring and leave the radial derivative undetermined).
     const bool pole = at_pole[i];
-    const double radius = (pole ? pole_fit_radius : surface_fit_radius) * p.diameter();
+    const double radius = (pole ? options.pole_radius : options.radius) * p.diameter();
     std::vector<std::size_t> near;
     for (std::size_t q = 0; q < surface.size(); ++q) {
       if (pole && surface[q].at_pole) continue;
       if ((surface[q].centroid - p.centroid()).squaredNorm() <= radius * radius && surface[q].normal.dot(p.normal()) > same_face_cosine)
         near.push_back(q);
     }
-    h_out[i] = fitted_gradient(p, surface, near, radius, pole ? pole_fit_degree : surface_fit_degree);
+    h_out[i] = fitted_gradient(p, surface, near, radius, pole ? options.pole_degree : options.degree);
     w[i] = averages[i].velocity;
   }
 }
@@ -278,12 +271,12 @@ Vector6d m_terms(const Vec3& normal, const Vec3& w, const Eigen::Matrix3d& h, co
   return m;
 }
 
-HullFlow hull_flow(const DoubleBodyFlow& flow, MTermMethod method, const Vec3& reference_point) {
+HullFlow hull_flow(const DoubleBodyFlow& flow, MTermMethod method, const Vec3& reference_point, const SurfaceFitOptions& fit) {
   const mesh::PanelMesh& m = flow.hull();
   HullFlow out;
   const auto centroids = influence::panel_centroids(m);
   if (method == MTermMethod::surface_fit) {
-    surface_fits(flow, out.velocity, out.gradient);
+    surface_fits(flow, fit, out.velocity, out.gradient);
   } else {
     const auto at = flow.evaluate(centroids, influence::Order::gradient);
     for (const auto& v : at) {

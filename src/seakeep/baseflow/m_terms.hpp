@@ -12,11 +12,12 @@
 /// - thesis_extrapolation: the thesis's method [L8657–8665]: H sampled along the panel normal,
 ///   first node at the inflection point of each component within 3 √A (else √A/√2), 9 nodes
 ///   spaced √2 √A, the 8th-degree interpolating polynomial evaluated at the panel;
-/// - surface_fit (default): H from tangential derivatives of the hull velocity only. On the hull
-///   H t_a = ∂W/∂s_a, and W·n = 0 with trace H = 0 give
-///   H n = (n·∂W/∂s_1) t_1 + (n·∂W/∂s_2) t_2 − (t_1·∂W/∂s_1 + t_2·∂W/∂s_2) n,
-///   no second derivative of the panel solution is needed. ∂W/∂s_a come from a quadratic
-///   least-squares fit of the panel-averaged W over the nearest panels of the same face.
+/// - surface_fit (default): H from tangential derivatives of the hull velocity only. Along the
+///   hull H T_a = ∂W/∂s_a for surface tangents T_a, and H symmetric and trace-free give H e_3
+///   in an orthonormal frame of the surface, with no second derivative of the panel solution.
+///   ∂W/∂s_a and T_a come from a least-squares fit of the panel-averaged W and of the surface's
+///   height over the panels round each panel on the same face (SurfaceFitOptions); panels at a
+///   pole are fitted without the pole's fan.
 
 #pragma once
 
@@ -32,6 +33,19 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;
 
 enum class MTermMethod { direct, thesis_extrapolation, surface_fit };
 
+/// The surface fit's neighbourhoods (docs/theory/baseflow.md): polynomial degree in the panel's
+/// tangent coordinates and radius in panel diameters, for ordinary panels and for the panels
+/// that touch a pole (a vertex of more than 8 panels).
+/// Defaults: the cubic over 2.6 diameters (about 3 rings) converges best on the sphere and the
+/// Rankine ovoid with the solver's panel-average collocation; the quadratic over 1.6 that served
+/// before is the worst of the fits measured there (docs/validation.md).
+struct SurfaceFitOptions {
+  int degree = 3;
+  double radius = 2.6;
+  int pole_degree = 4;
+  double pole_radius = 6.0;
+};
+
 /// W, H and m_j at the centroid of every stored hull panel.
 struct HullFlow {
   std::vector<Vec3> velocity;             ///< W [m/s]
@@ -43,7 +57,8 @@ struct HullFlow {
 [[nodiscard]] Vector6d m_terms(const Vec3& normal, const Vec3& w, const Eigen::Matrix3d& h, const Vec3& xbar);
 
 /// Double-body flow on the hull of `flow` with the chosen method; x_O = reference_point.
-[[nodiscard]] HullFlow hull_flow(const DoubleBodyFlow& flow, MTermMethod method, const Vec3& reference_point = Vec3::Zero());
+[[nodiscard]] HullFlow hull_flow(const DoubleBodyFlow& flow, MTermMethod method, const Vec3& reference_point = Vec3::Zero(),
+                                 const SurfaceFitOptions& fit = {});
 
 /// The uniform stream −U x̂ on the hull (Neumann–Kelvin).
 [[nodiscard]] HullFlow uniform_stream_hull_flow(const mesh::PanelMesh& hull, double speed,
