@@ -11,17 +11,15 @@
 // RMS of the absolute differences over the stored half, U = 1, R = 1 (as the test
 // tests/validation/baseflow/test_m_terms_and_restoring.cpp).
 
+#include "../../tests/validation/baseflow/analytic_double_body.hpp"
 #include "seakeep/baseflow/m_terms.hpp"
 #include "seakeep/baseflow/speed_correction.hpp"
 #include "seakeep/hull/body_of_revolution.hpp"
 #include "seakeep/hull/wigley.hpp"
 #include "seakeep/mesh/hull_meshing.hpp"
 
-#include <array>
 #include <cmath>
 #include <cstdio>
-#include <functional>
-#include <numbers>
 #include <string>
 #include <vector>
 
@@ -29,40 +27,10 @@ namespace {
 
 using namespace seakeep;
 using baseflow::Vec3;
-using Exact = std::function<std::pair<Vec3, Eigen::Matrix3d>(const Vec3&)>;
-
-std::array<double, 6> rms_errors(const mesh::PanelMesh& m, const baseflow::HullFlow& f, const Exact& exact) {
-  std::array<double, 6> s{};
-  for (std::size_t i = 0; i < m.n_panels(); ++i) {
-    const auto [w, h] = exact(m.panel(i).centroid());
-    const baseflow::Vector6d e = baseflow::m_terms(m.panel(i).normal(), w, h, m.panel(i).centroid());
-    for (int j = 0; j < 6; ++j) s[static_cast<std::size_t>(j)] += std::pow(f.m[i][j] - e[j], 2);
-  }
-  for (auto& x : s) x = std::sqrt(x / static_cast<double>(m.n_panels()));
-  return s;
-}
-
-// Sphere of radius 1 in the stream -x̂.
-std::pair<Vec3, Eigen::Matrix3d> sphere_flow(const Vec3& x) {
-  const double r = x.norm();
-  const Vec3 w = -(Vec3(1, 0, 0) * (1 + 1 / (2 * r * r * r)) - 1.5 * x.x() * x / std::pow(r, 5));
-  Eigen::Matrix3d h;
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b)
-      h(a, b) = -0.5 * (15 * x.x() * x[a] * x[b] / std::pow(r, 7) - 3 * ((a == b) * x.x() + (a == 0) * x[b] + (b == 0) * x[a]) / std::pow(r, 5));
-  return {w, h};
-}
-
-// The thesis's ovoid: sources ±m = 0.04 at ∓d = 0.45 in the stream -x̂.
-std::pair<Vec3, Eigen::Matrix3d> ovoid_flow(const Vec3& x) {
-  const double d = 0.45, k = 0.04 / (4 * std::numbers::pi);
-  const Vec3 x1 = x + Vec3(d, 0, 0), x2 = x - Vec3(d, 0, 0);
-  const double r1 = x1.norm(), r2 = x2.norm();
-  const Vec3 w = Vec3(1, 0, 0) + k * (x1 / std::pow(r1, 3) - x2 / std::pow(r2, 3));
-  const Eigen::Matrix3d h = -k * (3 * x1 * x1.transpose() / std::pow(r1, 5) - Eigen::Matrix3d::Identity() / std::pow(r1, 3)) +
-                            k * (3 * x2 * x2.transpose() / std::pow(r2, 5) - Eigen::Matrix3d::Identity() / std::pow(r2, 3));
-  return {-w, -h};
-}
+using baseflow::testing::Exact;
+using baseflow::testing::ovoid_flow;
+using baseflow::testing::rms_errors;
+using baseflow::testing::sphere_flow;
 
 struct Body {
   std::string name;
@@ -127,7 +95,7 @@ void wigley() {
 int main(int argc, char** argv) {
   const std::string which = argc > 1 ? argv[1] : "bodies";
   const hull::Sphere sphere(1.0, {0, 0, 0});
-  const hull::RankineOvoid ovoid(2 * 0.506321, 2 * 0.111179, {0, 0, 0});
+  const hull::RankineOvoid ovoid(2 * baseflow::testing::ovoid_half_length, 2 * baseflow::testing::ovoid_half_breadth, {0, 0, 0});
   if (which == "fits") {
     fits({{"sphere", &sphere, 20, 20, sphere_flow}, {"sphere", &sphere, 40, 40, sphere_flow},
           {"ovoid", &ovoid, 50, 20, ovoid_flow}, {"ovoid", &ovoid, 100, 20, ovoid_flow}});

@@ -7,6 +7,7 @@
 // RMS differences are absolute, over the panels of the stored half (= the thesis's quarter by
 // the z symmetry of a body in unbounded fluid). Measured figures: docs/validation.md.
 
+#include "analytic_double_body.hpp"
 #include "seakeep/baseflow/m_terms.hpp"
 #include "seakeep/baseflow/speed_correction.hpp"
 #include "seakeep/hull/body_of_revolution.hpp"
@@ -16,38 +17,14 @@
 
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cmath>
-#include <functional>
-#include <numbers>
 
 namespace seakeep::baseflow {
 namespace {
 
-using std::numbers::pi;
-using Exact = std::function<std::pair<Vec3, Eigen::Matrix3d>(const Vec3&)>;
-
-std::array<double, 6> rms_errors(const mesh::PanelMesh& m, const HullFlow& f, const Exact& exact) {
-  std::array<double, 6> s{};
-  for (std::size_t i = 0; i < m.n_panels(); ++i) {
-    const auto [w, h] = exact(m.panel(i).centroid());  // at the flat-panel centroid, as the thesis
-    const Vector6d e = m_terms(m.panel(i).normal(), w, h, m.panel(i).centroid());
-    for (int j = 0; j < 6; ++j) s[static_cast<std::size_t>(j)] += std::pow(f.m[i][j] - e[j], 2);
-  }
-  for (auto& x : s) x = std::sqrt(x / static_cast<double>(m.n_panels()));
-  return s;
-}
-
-// Sphere of radius 1 in the stream -x̂ (ours), i.e. the thesis's +x̂ flow with every sign reversed.
-std::pair<Vec3, Eigen::Matrix3d> sphere_flow(const Vec3& x) {
-  const double r = x.norm();
-  const Vec3 w = -(Vec3(1, 0, 0) * (1 + 1 / (2 * r * r * r)) - 1.5 * x.x() * x / std::pow(r, 5));
-  Eigen::Matrix3d h;
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b)
-      h(a, b) = -0.5 * (15 * x.x() * x[a] * x[b] / std::pow(r, 7) - 3 * ((a == b) * x.x() + (a == 0) * x[b] + (b == 0) * x[a]) / std::pow(r, 5));
-  return {w, h};
-}
+using testing::ovoid_flow;
+using testing::rms_errors;
+using testing::sphere_flow;
 
 TEST(SphereMTerms, ThesisMethodsAndTheSurfaceFitAgainstTableTab4) {
   const hull::Sphere sphere(1.0, {0, 0, 0});
@@ -90,23 +67,13 @@ TEST(SphereMTerms, SurfaceFitConvergesOnARefinedGrid) {
 
 TEST(RankineOvoidMTerms, DirectAndSurfaceFitAgainstTableTab5) {
   // Test geometry of the thesis: m = 0.04, d = 0.45, stream U = 1 (a = 0.506321, b = 0.111179).
-  const double a = 0.506321, b = 0.111179, strength = 0.04, d = 0.45;
-  const hull::RankineOvoid ovoid(2 * a, 2 * b, {0, 0, 0});
-  ASSERT_NEAR(ovoid.source_offset(), d, 1e-5);
-  ASSERT_NEAR(ovoid.strength_over_speed(), strength, 1e-5);
-  const double k = strength / (4 * pi);
-  const Exact exact = [&](const Vec3& x) {
-    const Vec3 x1 = x + Vec3(d, 0, 0), x2 = x - Vec3(d, 0, 0);
-    const double r1 = x1.norm(), r2 = x2.norm();
-    const Vec3 w = Vec3(1, 0, 0) + k * (x1 / std::pow(r1, 3) - x2 / std::pow(r2, 3));
-    const Eigen::Matrix3d h = -k * (3 * x1 * x1.transpose() / std::pow(r1, 5) - Eigen::Matrix3d::Identity() / std::pow(r1, 3)) +
-                              k * (3 * x2 * x2.transpose() / std::pow(r2, 5) - Eigen::Matrix3d::Identity() / std::pow(r2, 3));
-    return std::pair<Vec3, Eigen::Matrix3d>{-w, -h};
-  };
+  const hull::RankineOvoid ovoid(2 * testing::ovoid_half_length, 2 * testing::ovoid_half_breadth, {0, 0, 0});
+  ASSERT_NEAR(ovoid.source_offset(), testing::ovoid_source_offset, 1e-5);
+  ASSERT_NEAR(ovoid.strength_over_speed(), testing::ovoid_strength, 1e-5);
   const mesh::PanelMesh m = mesh::mesh_body_of_revolution(ovoid, {.panels_length = 50, .panels_girth = 20, .cluster_ends = true});
   const DoubleBodyFlow flow(m, 1.0, false, Collocation::centroid);
-  const auto direct = rms_errors(m, hull_flow(flow, MTermMethod::direct), exact);
-  const auto fitted = rms_errors(m, hull_flow(DoubleBodyFlow(m, 1.0, false), MTermMethod::surface_fit), exact);
+  const auto direct = rms_errors(m, hull_flow(flow, MTermMethod::direct), ovoid_flow);
+  const auto fitted = rms_errors(m, hull_flow(DoubleBodyFlow(m, 1.0, false), MTermMethod::surface_fit), ovoid_flow);
   // Tab5 "without extrapolation": m1 6.355, m2 3.672, m5 1.701.
   EXPECT_NEAR(direct[0] / 6.355, 1.0, 0.5);
   EXPECT_NEAR(direct[1] / 3.672, 1.0, 0.5);
