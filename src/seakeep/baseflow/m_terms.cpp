@@ -228,10 +228,10 @@ Eigen::Matrix3d fitted_gradient(const mesh::Panel& p, const std::vector<SurfaceP
 
 // H from surface derivatives of W (docs/theory/baseflow.md): on the hull H T_a = dW/ds_a along
 // the surface's tangents, and H is symmetric and trace-free. dW/ds_a come from the fit above over
-// the panels of the same smooth face (normals within 45 degrees) within a radius of the panel's
-// diameter: quadratic over ~2 rings of neighbours. A panel at a pole is fitted differently: the
-// fan's own W is off by a few per cent (its error does not shrink with the mesh), so its fit
-// leaves the fan out and takes a cubic over a wider disc of the panels round it.
+// the panels of the same smooth face (normals within 45 degrees) within options.radius panel
+// diameters. A panel at a pole is fitted differently: the fan's own W is off by a few per cent
+// (its error does not shrink with the mesh), so its fit leaves the fan out and takes
+// options.pole_degree over the wider disc options.pole_radius of the panels round it.
 void surface_fits(const DoubleBodyFlow& flow, const SurfaceFitOptions& options, std::vector<Vec3>& w, std::vector<Eigen::Matrix3d>& h_out) {
   const mesh::PanelMesh& m = flow.hull();
   const auto averages = flow.panel_averages(influence::Order::velocity);
@@ -248,14 +248,24 @@ void surface_fits(const DoubleBodyFlow& flow, const SurfaceFitOptions& options, 
     const auto& p = m.panel(i);
     // Neighbours within a radius set by the panel's diameter (not the k nearest, which round a
     // pole all lie on one ring and leave the radial derivative undetermined).
-    const bool pole = at_pole[i];
-    const double radius = (pole ? options.pole_radius : options.radius) * p.diameter();
+    auto neighbours = [&](double radius, bool without_poles) {
+      std::vector<std::size_t> near;
+      for (std::size_t q = 0; q < surface.size(); ++q) {
+        if (without_poles && surface[q].at_pole) continue;
+        if ((surface[q].centroid - p.centroid()).squaredNorm() <= radius * radius && surface[q].normal.dot(p.normal()) > same_face_cosine)
+          near.push_back(q);
+      }
+      return near;
+    };
+    bool pole = at_pole[i];
     std::vector<std::size_t> near;
-    for (std::size_t q = 0; q < surface.size(); ++q) {
-      if (pole && surface[q].at_pole) continue;
-      if ((surface[q].centroid - p.centroid()).squaredNorm() <= radius * radius && surface[q].normal.dot(p.normal()) > same_face_cosine)
-        near.push_back(q);
+    if (pole) {
+      near = neighbours(options.pole_radius * p.diameter(), true);
+      // A coarse cap with no ring beyond its fan within reach: the ordinary fit, fan included.
+      if (near.size() < fit_exponents(options.pole_degree).size()) pole = false;
     }
+    const double radius = (pole ? options.pole_radius : options.radius) * p.diameter();
+    if (!pole) near = neighbours(radius, false);
     h_out[i] = fitted_gradient(p, surface, near, radius, pole ? options.pole_degree : options.degree);
     w[i] = averages[i].velocity;
   }

@@ -88,3 +88,24 @@ TEST(DoubleBodyFlow, NegativeSpeedIsAnInputError) {
 
 }  // namespace
 }  // namespace seakeep::baseflow
+
+namespace seakeep::baseflow {
+namespace {
+
+// A "sphere" of two stations is a double cone made of its two pole fans only: no panel has a
+// ring beyond the fan, so every fit falls back to the ordinary one with the fan included. Both
+// faces are stagnation regions: along n, W_x goes from 0 at the body to -U, so m1 = -(n·∇)W_x
+// is positive, of order U/R (3 at a sphere's poles; measured 1.87 here, the same on every
+// panel by symmetry). Without the fallback the fits had no points and gave m1 = 0.
+TEST(SurfaceFit, PoleFansWithoutRingsFallBackToTheOrdinaryFit) {
+  const mesh::PanelMesh m = mesh::mesh_body_of_revolution(hull::Sphere(1.0, {0, 0, 0}), {.panels_length = 2, .panels_girth = 8, .cluster_ends = true});
+  const HullFlow f = hull_flow(DoubleBodyFlow(m, 1.0, false), MTermMethod::surface_fit);
+  for (std::size_t i = 0; i < m.n_panels(); ++i) {
+    for (int j = 0; j < 6; ++j) ASSERT_TRUE(std::isfinite(f.m[i][j])) << "panel " << i << " m" << j + 1;
+    EXPECT_GT(f.m[i][0], 1.0) << "panel " << i;
+    EXPECT_NEAR(f.m[i][0], f.m[0][0], 1e-9 * std::abs(f.m[0][0])) << "panel " << i;
+  }
+}
+
+}  // namespace
+}  // namespace seakeep::baseflow
