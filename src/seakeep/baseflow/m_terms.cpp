@@ -121,19 +121,18 @@ struct SurfacePoint {
 std::vector<bool> pole_panels(const mesh::PanelMesh& m) {
   double size = 0.0;
   for (const auto& p : m.panels()) size = std::max(size, p.diameter());
-  const double tolerance = vertex_match_tolerance * size;
-  auto key = [&](const Vec3& v) {
-    return std::array<long long, 3>{std::llround(v.x() / tolerance), std::llround(v.y() / tolerance), std::llround(v.z() / tolerance)};
-  };
-  const bool port = m.has_port_starboard_symmetry();
-  std::map<std::array<long long, 3>, int> valence;
+  const double quantum = vertex_match_tolerance * size;
+  std::map<mesh::CornerKey, int> valence;
   for (const auto& p : m.panels())
-    for (std::size_t c = 0; c < p.n_vertices(); ++c)
-      valence[key(p.vertex(c))] += (port && std::abs(p.vertex(c).y()) <= tolerance) ? 2 : 1;  // with its mirror image
+    for (std::size_t c = 0; c < p.n_vertices(); ++c) {
+      ++valence[mesh::corner_key(p.vertex(c), quantum)];
+      // the mirror image's corner, the same one for a corner on y = 0
+      if (m.has_port_starboard_symmetry()) ++valence[mesh::corner_key(p.vertex(c).cwiseProduct(Vec3(1, -1, 1)), quantum)];
+    }
   std::vector<bool> out(m.n_panels(), false);
   for (std::size_t i = 0; i < m.n_panels(); ++i)
     for (std::size_t c = 0; c < m.panel(i).n_vertices(); ++c)
-      if (valence[key(m.panel(i).vertex(c))] > pole_valence) out[i] = true;
+      if (valence[mesh::corner_key(m.panel(i).vertex(c), quantum)] > pole_valence) out[i] = true;
   return out;
 }
 
@@ -158,6 +157,8 @@ std::vector<SurfacePoint> whole_surface(const DoubleBodyFlow& flow, const std::v
 
 // Exponents (of s1, s2) of the polynomial fit of total degree `degree`, constant term first,
 // then s1, s2.
+std::size_t fit_terms(int degree) { return static_cast<std::size_t>((degree + 1) * (degree + 2) / 2); }
+
 std::vector<std::array<int, 2>> fit_exponents(int degree) {
   std::vector<std::array<int, 2>> out;
   for (int d = 0; d <= degree; ++d)
@@ -262,7 +263,7 @@ void surface_fits(const DoubleBodyFlow& flow, const SurfaceFitOptions& options, 
     if (pole) {
       near = neighbours(options.pole_radius * p.diameter(), true);
       // A coarse cap with no ring beyond its fan within reach: the ordinary fit, fan included.
-      if (near.size() < fit_exponents(options.pole_degree).size()) pole = false;
+      if (near.size() < fit_terms(options.pole_degree)) pole = false;
     }
     const double radius = (pole ? options.pole_radius : options.radius) * p.diameter();
     if (!pole) near = neighbours(radius, false);

@@ -35,7 +35,7 @@ std::string point_text(const Vec3& p) {
   return os.str();
 }
 
-using Key = std::array<long long, 3>;
+using Key = CornerKey;
 
 struct EdgeUse {
   std::size_t panel = 0;  // stored index (mirror images map back to the stored panel)
@@ -105,9 +105,7 @@ std::vector<MeshFinding> check_mesh(const PanelMesh& mesh, const MeshCheckOption
 
   // Edge topology over the whole hull (stored panels and, for a port half, their mirror images).
   const double quantum = std::max(tol, 1e-300);
-  auto key_of = [&](const Vec3& v) {
-    return Key{std::llround(v.x() / quantum), std::llround(v.y() / quantum), std::llround(v.z() / quantum)};
-  };
+  auto key_of = [&](const Vec3& v) { return corner_key(v, quantum); };
   std::map<std::pair<Key, Key>, std::vector<EdgeUse>> edges;
   const int copies = mesh.has_port_starboard_symmetry() ? 2 : 1;
   for (int copy = 0; copy < copies; ++copy) {

@@ -94,4 +94,8 @@ Panel Panel::mirrored_in_y() const {
   return Panel(std::span<const Vec3>(reflected.data(), n_vertices_));
 }
 
+CornerKey corner_key(const Vec3& corner, double quantum) {
+  return {std::llround(corner.x() / quantum), std::llround(corner.y() / quantum), std::llround(corner.z() / quantum)};
+}
+
 }  // namespace seakeep::mesh

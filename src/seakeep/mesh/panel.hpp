@@ -70,4 +70,9 @@ class Panel {
   double non_planarity_ = 0.0;
 };
 
+/// Corners that coincide to within `quantum` [m] get the same key: the corner on a grid of that
+/// spacing, to match panels' shared corners in a std::map.
+using CornerKey = std::array<long long, 3>;
+[[nodiscard]] CornerKey corner_key(const Vec3& corner, double quantum);
+
 }  // namespace seakeep::mesh
