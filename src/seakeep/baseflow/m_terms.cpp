@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <set>
 
 namespace seakeep::baseflow {
 
@@ -109,34 +110,46 @@ std::vector<Eigen::Matrix3d> thesis_extrapolation(const DoubleBodyFlow& flow) {
 }
 
 // One point of the whole hull surface (mirror images included): centroid, normal, W there, and
-// whether its panel touches a pole.
+// whether its panel is near a pole (in its fan or touching it), where pole fits leave it out.
 struct SurfacePoint {
   Vec3 centroid, normal, velocity;
-  bool at_pole;
+  bool near_pole;
 };
 
-// Panels that touch a pole: a vertex shared by more than pole_valence panels of the whole hull
-// (a quadrilateral grid has 4 per vertex, a triangulation about 6). On a body of revolution the
-// fan of thin triangles round the axis is such a pole.
-std::vector<bool> pole_panels(const mesh::PanelMesh& m) {
+// Where each panel stands against the poles: a vertex shared by more than pole_valence panels of
+// the whole hull (a quadrilateral grid has 4 per vertex, a triangulation about 6). On a body of
+// revolution the fan of thin triangles round the axis is such a pole; the ring is the panels that
+// share a vertex with the fan.
+struct PoleNeighbourhood {
+  std::vector<bool> fan, ring;
+};
+
+PoleNeighbourhood pole_neighbourhood(const mesh::PanelMesh& m) {
   double size = 0.0;
   for (const auto& p : m.panels()) size = std::max(size, p.diameter());
   const double quantum = vertex_match_tolerance * size;
-  std::map<mesh::CornerKey, int> valence;
-  for (const auto& p : m.panels())
+  // Every corner of the whole hull: the stored half's and, on a port half, the mirror image's
+  // (the same key for a corner on y = 0).
+  auto for_each_corner = [&](const mesh::Panel& p, const auto& visit) {
     for (std::size_t c = 0; c < p.n_vertices(); ++c) {
-      ++valence[mesh::corner_key(p.vertex(c), quantum)];
-      // the mirror image's corner, the same one for a corner on y = 0
-      if (m.has_port_starboard_symmetry()) ++valence[mesh::corner_key(p.vertex(c).cwiseProduct(Vec3(1, -1, 1)), quantum)];
+      visit(mesh::corner_key(p.vertex(c), quantum));
+      if (m.has_port_starboard_symmetry()) visit(mesh::corner_key(p.vertex(c).cwiseProduct(Vec3(1, -1, 1)), quantum));
     }
-  std::vector<bool> out(m.n_panels(), false);
+  };
+  std::map<mesh::CornerKey, int> valence;
+  for (const auto& p : m.panels()) for_each_corner(p, [&](const mesh::CornerKey& k) { ++valence[k]; });
+  PoleNeighbourhood out{std::vector<bool>(m.n_panels(), false), std::vector<bool>(m.n_panels(), false)};
+  std::set<mesh::CornerKey> fan_corners;
+  for (std::size_t i = 0; i < m.n_panels(); ++i) {
+    for_each_corner(m.panel(i), [&](const mesh::CornerKey& k) { out.fan[i] = out.fan[i] || valence[k] > pole_valence; });
+    if (out.fan[i]) for_each_corner(m.panel(i), [&](const mesh::CornerKey& k) { fan_corners.insert(k); });
+  }
   for (std::size_t i = 0; i < m.n_panels(); ++i)
-    for (std::size_t c = 0; c < m.panel(i).n_vertices(); ++c)
-      if (valence[mesh::corner_key(m.panel(i).vertex(c), quantum)] > pole_valence) out[i] = true;
+    if (!out.fan[i]) for_each_corner(m.panel(i), [&](const mesh::CornerKey& k) { out.ring[i] = out.ring[i] || fan_corners.contains(k); });
   return out;
 }
 
-std::vector<SurfacePoint> whole_surface(const DoubleBodyFlow& flow, const std::vector<FieldValue>& averages, const std::vector<bool>& at_pole) {
+std::vector<SurfacePoint> whole_surface(const DoubleBodyFlow& flow, const std::vector<FieldValue>& averages, const PoleNeighbourhood& poles) {
   const mesh::PanelMesh& m = flow.hull();
   const bool port = m.has_port_starboard_symmetry();
   const bool below = flow.solver().images().z_mirror;
@@ -148,7 +161,7 @@ std::vector<SurfacePoint> whole_surface(const DoubleBodyFlow& flow, const std::v
       for (const double sz : {1.0, -1.0}) {
         if (sz < 0 && !below) continue;
         const Vec3 s(1.0, sy, sz);
-        out.push_back({p.centroid().cwiseProduct(s), p.normal().cwiseProduct(s), averages[i].velocity.cwiseProduct(s), at_pole[i]});
+        out.push_back({p.centroid().cwiseProduct(s), p.normal().cwiseProduct(s), averages[i].velocity.cwiseProduct(s), poles.fan[i] || poles.ring[i]});
       }
     }
   }
@@ -230,14 +243,14 @@ Eigen::Matrix3d fitted_gradient(const mesh::Panel& p, const std::vector<SurfaceP
 // H from surface derivatives of W (docs/theory/baseflow.md): on the hull H T_a = dW/ds_a along
 // the surface's tangents, and H is symmetric and trace-free. dW/ds_a come from the fit above over
 // the panels of the same smooth face (normals within 45 degrees) within options.radius panel
-// diameters. A panel at a pole is fitted differently: the fan's own W is off by a few per cent
-// (its error does not shrink with the mesh), so its fit leaves the fan out and takes
-// options.pole_degree over the wider disc options.pole_radius of the panels round it.
+// diameters. A panel at a pole is fitted differently: the W of the fan and of the ring that
+// touches it is off by a few per cent (an error that does not shrink with the mesh), so its fit
+// leaves both out and takes options.pole_degree over the wider disc options.pole_radius.
 void surface_fits(const DoubleBodyFlow& flow, const SurfaceFitOptions& options, std::vector<Vec3>& w, std::vector<Eigen::Matrix3d>& h_out) {
   const mesh::PanelMesh& m = flow.hull();
   const auto averages = flow.panel_averages(influence::Order::velocity);
-  const auto at_pole = pole_panels(m);
-  const auto surface = whole_surface(flow, averages, at_pole);
+  const auto poles = pole_neighbourhood(m);
+  const auto surface = whole_surface(flow, averages, poles);
   w.resize(m.n_panels());
   h_out.resize(m.n_panels());
   const auto n = static_cast<std::ptrdiff_t>(m.n_panels());
@@ -252,13 +265,13 @@ void surface_fits(const DoubleBodyFlow& flow, const SurfaceFitOptions& options, 
     auto neighbours = [&](double radius, bool without_poles) {
       std::vector<std::size_t> near;
       for (std::size_t q = 0; q < surface.size(); ++q) {
-        if (without_poles && surface[q].at_pole) continue;
+        if (without_poles && surface[q].near_pole) continue;
         if ((surface[q].centroid - p.centroid()).squaredNorm() <= radius * radius && surface[q].normal.dot(p.normal()) > same_face_cosine)
           near.push_back(q);
       }
       return near;
     };
-    bool pole = at_pole[i];
+    bool pole = poles.fan[i];
     std::vector<std::size_t> near;
     if (pole) {
       near = neighbours(options.pole_radius * p.diameter(), true);
