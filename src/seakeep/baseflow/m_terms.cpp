@@ -28,6 +28,7 @@ constexpr double fit_rank_threshold = 1e-3;         // relative pivot below whic
 constexpr double same_face_cosine = 0.7071;         // neighbours across a chine (> 45 degrees) are left out
 constexpr int pole_valence = 8;                     // a vertex of more panels than this is a pole
 constexpr double vertex_match_tolerance = 1e-9;  // of the largest panel diameter
+constexpr double hull_height_radius = 1.6;       // panel diameters: the corners of the adjacent panels
 
 Eigen::Matrix3d component_matrix(const std::array<double, 6>& c) {
   Eigen::Matrix3d h;
@@ -109,10 +110,11 @@ std::vector<Eigen::Matrix3d> thesis_extrapolation(const DoubleBodyFlow& flow) {
   return out;
 }
 
-// One point of the whole hull surface (mirror images included): centroid, normal, W there, and
+// One point of the whole hull surface (mirror images included): the hull point over a centroid,
+// the panel normal, W there, and
 // whether its panel is near a pole (in its fan or touching it), where pole fits leave it out.
 struct SurfacePoint {
-  Vec3 centroid, normal, velocity;
+  Vec3 point, normal, velocity;
   bool near_pole;
 };
 
@@ -149,21 +151,29 @@ PoleNeighbourhood pole_neighbourhood(const mesh::PanelMesh& m) {
   return out;
 }
 
-std::vector<SurfacePoint> whole_surface(const DoubleBodyFlow& flow, const std::vector<FieldValue>& averages, const PoleNeighbourhood& poles) {
+// The mirror images of the stored half that make up the whole hull: y (a port half) and z (the
+// double body's image in z = 0), the identity first.
+std::vector<Vec3> mirror_signs(const DoubleBodyFlow& flow) {
+  std::vector<Vec3> out;
+  for (const double sy : {1.0, -1.0}) {
+    if (sy < 0 && !flow.hull().has_port_starboard_symmetry()) continue;
+    for (const double sz : {1.0, -1.0}) {
+      if (sz < 0 && !flow.solver().images().z_mirror) continue;
+      out.emplace_back(1.0, sy, sz);
+    }
+  }
+  return out;
+}
+
+std::vector<SurfacePoint> whole_surface(const DoubleBodyFlow& flow, const std::vector<FieldValue>& averages, const std::vector<double>& heights,
+                                        const PoleNeighbourhood& poles) {
   const mesh::PanelMesh& m = flow.hull();
-  const bool port = m.has_port_starboard_symmetry();
-  const bool below = flow.solver().images().z_mirror;
   std::vector<SurfacePoint> out;
   for (std::size_t i = 0; i < m.n_panels(); ++i) {
     const auto& p = m.panel(i);
-    for (const double sy : {1.0, -1.0}) {
-      if (sy < 0 && !port) continue;
-      for (const double sz : {1.0, -1.0}) {
-        if (sz < 0 && !below) continue;
-        const Vec3 s(1.0, sy, sz);
-        out.push_back({p.centroid().cwiseProduct(s), p.normal().cwiseProduct(s), averages[i].velocity.cwiseProduct(s), poles.fan[i] || poles.ring[i]});
-      }
-    }
+    const Vec3 on_hull = p.centroid() + heights[i] * p.normal();
+    for (const Vec3& s : mirror_signs(flow))
+      out.push_back({on_hull.cwiseProduct(s), p.normal().cwiseProduct(s), averages[i].velocity.cwiseProduct(s), poles.fan[i] || poles.ring[i]});
   }
   return out;
 }
@@ -179,14 +189,68 @@ std::vector<std::array<int, 2>> fit_exponents(int degree) {
   return out;
 }
 
-// H at panel p from a weighted least-squares fit, in the panel's tangent coordinates, of W and of
-// the height of the surface above the panel's plane over the points `near` of `surface`.
+// Height of the hull above each panel's centroid along its normal: the sag of the flat panel
+// under the curved hull, from a weighted quadratic fit of the heights of the vertices (which lie
+// on the hull) of the panels of the same face within hull_height_radius diameters. The panel W
+// belongs to the hull there, not to the centroid (docs/theory/baseflow.md).
+std::vector<double> hull_heights(const DoubleBodyFlow& flow) {
+  const mesh::PanelMesh& m = flow.hull();
+  struct Corner {
+    Vec3 point, normal;
+  };
+  std::vector<Corner> corners;
+  for (const auto& p : m.panels())
+    for (const Vec3& s : mirror_signs(flow))
+      for (std::size_t c = 0; c < p.n_vertices(); ++c) corners.push_back({p.vertex(c).cwiseProduct(s), p.normal().cwiseProduct(s)});
+  const auto exponents = fit_exponents(2);
+  std::vector<double> out(m.n_panels(), 0.0);
+  const auto n = static_cast<std::ptrdiff_t>(m.n_panels());
+#ifdef SEAKEEP_WITH_OPENMP
+#pragma omp parallel for schedule(dynamic, 8)
+#endif
+  for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    const auto& p = m.panel(i);
+    const double scale = hull_height_radius * p.diameter();
+    std::vector<Eigen::Vector3d> local;  // s1, s2, height, scaled
+    for (const Corner& c : corners) {
+      const Vec3 offset = c.point - p.centroid();
+      if (offset.squaredNorm() <= scale * scale && c.normal.dot(p.normal()) > same_face_cosine)
+        local.emplace_back(p.tangent1().dot(offset) / scale, p.tangent2().dot(offset) / scale, p.normal().dot(offset) / scale);
+    }
+    const auto k = static_cast<Eigen::Index>(local.size());
+    Eigen::MatrixXd a(k, static_cast<Eigen::Index>(exponents.size()));
+    Eigen::VectorXd b(k);
+    for (Eigen::Index r = 0; r < k; ++r) {
+      const auto& l = local[static_cast<std::size_t>(r)];
+      const double weight = 1.0 / (1.0 + 4.0 * (l.x() * l.x() + l.y() * l.y()));
+      for (Eigen::Index j = 0; j < a.cols(); ++j)
+        a(r, j) = weight * std::pow(l.x(), exponents[static_cast<std::size_t>(j)][0]) * std::pow(l.y(), exponents[static_cast<std::size_t>(j)][1]);
+      b(r) = weight * l.z();
+    }
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
+    qr.setThreshold(fit_rank_threshold);
+    if (qr.rank() == a.cols()) out[i] = scale * qr.solve(b)(0);  // else too few corners: leave the panel flat
+  }
+  return out;
+}
+
+// The fit at one panel: H on the fitted hull surface a height ζ0 above the panel's centroid
+// along its normal, and H's derivative along the surface normal there.
+struct LocalFit {
+  Eigen::Matrix3d h, dh_dn;
+  double height;
+};
+
+// The fit at panel p: a weighted least-squares fit, in the panel's tangent coordinates, of W and
+// of the height of the surface above the panel's plane over the points `near` of `surface`.
 // Falls to lower degrees where the points cannot support the fit (all on one circle, say).
-Eigen::Matrix3d fitted_gradient(const mesh::Panel& p, const std::vector<SurfacePoint>& surface, const std::vector<std::size_t>& near,
-                                double scale, int degree) {
+LocalFit fitted_gradient(const mesh::Panel& p, const std::vector<SurfacePoint>& surface, const std::vector<std::size_t>& near, double scale,
+                         int degree) {
   const Vec3 &t1 = p.tangent1(), &t2 = p.tangent2(), &nn = p.normal();
   const auto k = static_cast<Eigen::Index>(near.size());
   Eigen::MatrixXd c;
+  int fitted_degree = 1;
   for (int d = degree; d >= 1; --d) {
     const auto exponents = fit_exponents(d);
     const auto terms = static_cast<Eigen::Index>(exponents.size());
@@ -194,7 +258,7 @@ Eigen::Matrix3d fitted_gradient(const mesh::Panel& p, const std::vector<SurfaceP
     Eigen::MatrixXd b(k, 4);  // W and the height ζ of the neighbour above the panel's plane
     for (Eigen::Index r = 0; r < k; ++r) {
       const SurfacePoint& sp = surface[near[static_cast<std::size_t>(r)]];
-      const Vec3 offset = sp.centroid - p.centroid();
+      const Vec3 offset = sp.point - p.centroid();
       const double s1 = t1.dot(offset) / scale, s2 = t2.dot(offset) / scale;
       const double weight = 1.0 / (1.0 + 4.0 * (s1 * s1 + s2 * s2));
       for (Eigen::Index j = 0; j < terms; ++j)
@@ -202,6 +266,7 @@ Eigen::Matrix3d fitted_gradient(const mesh::Panel& p, const std::vector<SurfaceP
       b.block(r, 0, 1, 3) = weight * sp.velocity.transpose();
       b(r, 3) = weight * nn.dot(offset) / scale;
     }
+    fitted_degree = d;
     if (d == 1) {
       c = a.colPivHouseholderQr().solve(b);
       break;
@@ -236,8 +301,38 @@ Eigen::Matrix3d fitted_gradient(const mesh::Panel& p, const std::vector<SurfaceP
   frame.col(0) = e1;
   frame.col(1) = e2;
   frame.col(2) = e3;
-  const Eigen::Matrix3d h = local * frame.transpose();
-  return 0.5 * (h + h.transpose());
+  Eigen::Matrix3d h = local * frame.transpose();
+  h = 0.5 * (h + h.transpose());
+  LocalFit out{h, Eigen::Matrix3d::Zero(), c(0, 3) * scale};
+  if (fitted_degree < 2) return out;
+  // The third derivatives D_ijk = ∂_k H_ij, fully symmetric and trace-free, from the second
+  // surface derivatives of W: d²W/ds_a ds_b = D(·, T_a, T_b) + (d²ζ/ds_a ds_b) H n. In the frame
+  // e1, e2, e3 the in-surface slices V_ij = D(·, e_i, e_j) give every D(·, ·, e3).
+  const Vec3 hn = h * nn;
+  std::array<std::array<Vec3, 2>, 2> along;  // D(·, T_a, T_b)
+  along[0][0] = 2.0 * c.block(3, 0, 1, 3).transpose() / (scale * scale) - 2.0 * c(3, 3) / scale * hn;
+  along[0][1] = c.block(4, 0, 1, 3).transpose() / (scale * scale) - c(4, 3) / scale * hn;
+  along[1][1] = 2.0 * c.block(5, 0, 1, 3).transpose() / (scale * scale) - 2.0 * c(5, 3) / scale * hn;
+  along[1][0] = along[0][1];
+  // e = Q T: e1 = T1 / l1, e2 = (T2 − (T2·e1) e1) / l2.
+  Eigen::Matrix2d q;
+  q << 1.0 / l1, 0.0, -t2_on_e1 / (l1 * l2), 1.0 / l2;
+  std::array<std::array<Vec3, 2>, 2> v{};
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) {
+      v[i][j].setZero();
+      for (int a = 0; a < 2; ++a)
+        for (int b = 0; b < 2; ++b) v[i][j] += q(i, a) * q(j, b) * along[a][b];
+    }
+  Eigen::Matrix3d d3;  // D(e_i, e_j, e3)
+  d3(0, 0) = e3.dot(v[0][0]);
+  d3(0, 1) = d3(1, 0) = 0.5 * (e3.dot(v[0][1]) + e3.dot(v[1][0]));
+  d3(1, 1) = e3.dot(v[1][1]);
+  d3(0, 2) = d3(2, 0) = -(e1.dot(v[0][0]) + e2.dot(v[1][0]));
+  d3(1, 2) = d3(2, 1) = -(e1.dot(v[0][1]) + e2.dot(v[1][1]));
+  d3(2, 2) = -(d3(0, 0) + d3(1, 1));
+  out.dh_dn = frame * d3 * frame.transpose();
+  return out;
 }
 
 // H from surface derivatives of W (docs/theory/baseflow.md): on the hull H T_a = dW/ds_a along
@@ -250,7 +345,8 @@ void surface_fits(const DoubleBodyFlow& flow, const SurfaceFitOptions& options, 
   const mesh::PanelMesh& m = flow.hull();
   const auto averages = flow.panel_averages(influence::Order::velocity);
   const auto poles = pole_neighbourhood(m);
-  const auto surface = whole_surface(flow, averages, poles);
+  const auto heights = hull_heights(flow);
+  const auto surface = whole_surface(flow, averages, heights, poles);
   w.resize(m.n_panels());
   h_out.resize(m.n_panels());
   const auto n = static_cast<std::ptrdiff_t>(m.n_panels());
@@ -266,7 +362,7 @@ void surface_fits(const DoubleBodyFlow& flow, const SurfaceFitOptions& options, 
       std::vector<std::size_t> near;
       for (std::size_t q = 0; q < surface.size(); ++q) {
         if (without_poles && surface[q].near_pole) continue;
-        if ((surface[q].centroid - p.centroid()).squaredNorm() <= radius * radius && surface[q].normal.dot(p.normal()) > same_face_cosine)
+        if ((surface[q].point - p.centroid()).squaredNorm() <= radius * radius && surface[q].normal.dot(p.normal()) > same_face_cosine)
           near.push_back(q);
       }
       return near;
@@ -280,8 +376,11 @@ void surface_fits(const DoubleBodyFlow& flow, const SurfaceFitOptions& options, 
     }
     const double radius = (pole ? options.pole_radius : options.radius) * p.diameter();
     if (!pole) near = neighbours(radius, false);
-    h_out[i] = fitted_gradient(p, surface, near, radius, pole ? options.pole_degree : options.degree);
-    w[i] = averages[i].velocity;
+    const LocalFit fit = fitted_gradient(p, surface, near, radius, pole ? options.pole_degree : options.degree);
+    // From the hull back to the centroid, where the m_j are asked (by the solver's rows and the
+    // thesis's tables alike): first order along the normal, a correction of O(sag).
+    h_out[i] = fit.h - fit.height * fit.dh_dn;
+    w[i] = averages[i].velocity - heights[i] * (fit.h * p.normal());
   }
 }
 

@@ -15,9 +15,11 @@
 /// - surface_fit (default): H from tangential derivatives of the hull velocity only. Along the
 ///   hull H T_a = ∂W/∂s_a for surface tangents T_a, and H symmetric and trace-free give H e_3
 ///   in an orthonormal frame of the surface, with no second derivative of the panel solution.
-///   ∂W/∂s_a and T_a come from a least-squares fit of the panel-averaged W and of the surface's
-///   height over the panels round each panel on the same face (SurfaceFitOptions); panels at a
-///   pole are fitted without the pole's fan.
+///   ∂W/∂s_a and T_a come from a least-squares fit of the panel-averaged W, placed on the hull
+///   over each centroid (the corners give the sag), and of the surface's height over the panels
+///   round each panel on the same face (SurfaceFitOptions); panels at a pole are fitted without
+///   the pole's fan and the ring touching it. H and W are carried back from the hull to the
+///   centroid along the normal, with ∂_n H from the fit's second derivatives.
 
 #pragma once
 
@@ -36,12 +38,12 @@ enum class MTermMethod { direct, thesis_extrapolation, surface_fit };
 /// The surface fit's neighbourhoods (docs/theory/baseflow.md): polynomial degree in the panel's
 /// tangent coordinates and radius in panel diameters, for ordinary panels and for the panels
 /// that touch a pole (a vertex of more than 8 panels).
-/// Defaults: the cubic over 2.6 diameters (about 3 rings) converges best on the sphere and the
-/// Rankine ovoid with the solver's panel-average collocation; the quadratic over 1.6 that served
-/// before is the worst of the fits measured there (docs/validation.md).
+/// Defaults: the quartic over 3 diameters (about 3 rings) has the lowest errors of the fits
+/// measured on the sphere and the Rankine ovoid with the solver's panel-average collocation, at
+/// every grid: its second derivatives carry H from the hull to the centroid (docs/validation.md).
 struct SurfaceFitOptions {
-  int degree = 3;
-  double radius = 2.6;
+  int degree = 4;
+  double radius = 3.0;
   int pole_degree = 4;
   double pole_radius = 6.0;
 };

@@ -42,9 +42,8 @@ TEST(SphereMTerms, ThesisMethodsAndTheSurfaceFitAgainstTableTab4) {
   // against 0.062, dominated by the pole triangles; docs/validation.md).
   EXPECT_NEAR(extrapolated[0] / 0.07942, 1.0, 0.5);
   // The surface fit at the same grid against the thesis's best column, m1 0.0732 (4-node), m2 and
-  // m3 0.0625: m2 and m3 are the 4 times below (measured 0.0142), m1 only 3.45 times
-  // (0.0212; 4 times at 40 x 20, next test).
-  EXPECT_LT(fitted[0], 0.0732 / 3);
+  // m3 0.0625: the 4 times below (measured 0.0096, 0.0046: 7.6 and 13.6 times).
+  EXPECT_LT(fitted[0], 0.0732 / 4);
   EXPECT_LT(fitted[1], 0.06248 / 4);
   EXPECT_LT(fitted[2], 0.06297 / 4);
   // and m4..m6 vanish about the centre for every method's input W (sphere: W x n = 0 exactly).
@@ -58,11 +57,11 @@ TEST(SphereMTerms, SurfaceFitConvergesOnARefinedGrid) {
     return rms_errors(m, hull_flow(DoubleBodyFlow(m, 1.0, false), MTermMethod::surface_fit), sphere_flow);
   };
   const auto coarse = errors(20), fine = errors(40);
-  // Measured 0.0212 -> 0.0100 (m1) and 0.0142 -> 0.0039 (m2, m3): the errors fall at first and
-  // second order, 4 times below the thesis's best column (its grid's) in every m_j.
-  for (const std::size_t j : {0u, 1u, 2u}) EXPECT_LT(fine[j], coarse[j]) << "m" << j + 1;
-  EXPECT_LT(fine[0], 0.0732 / 4);
-  EXPECT_LT(fine[1], 0.06248 / 4);
+  // Measured 0.0096 -> 0.0047 (m1) and 0.0046 -> 0.0009 (m2, m3): m1 falls at first order, m2
+  // and m3 faster than second; 15 and 70 times below the thesis's best column (its grid's).
+  for (const std::size_t j : {0u, 1u, 2u}) EXPECT_LT(fine[j], 0.7 * coarse[j]) << "m" << j + 1;
+  EXPECT_LT(fine[0], 0.0732 / 8);
+  EXPECT_LT(fine[1], 0.06248 / 8);
 }
 
 TEST(RankineOvoidMTerms, DirectAndSurfaceFitAgainstTableTab5) {
@@ -78,11 +77,10 @@ TEST(RankineOvoidMTerms, DirectAndSurfaceFitAgainstTableTab5) {
   EXPECT_NEAR(direct[0] / 6.355, 1.0, 0.5);
   EXPECT_NEAR(direct[1] / 3.672, 1.0, 0.5);
   EXPECT_NEAR(direct[4] / 1.701, 1.0, 0.5);
-  // Tab5 best (9-node extrapolation): m1 0.6644, m2 0.2836, m5 0.1379. The fit is 3.85, 8.4 and
-  // 11.7 times below at this grid (0.173, 0.034, 0.012): m2 and m5 meet the 4, m1 not
-  // quite; its error sits on the pole fans, where m1 is 36 and the panel W itself is off by
-  // about 2 % (docs/validation.md).
-  EXPECT_LT(fitted[0], 0.6644 / 3.5);
+  // Tab5 best (9-node extrapolation): m1 0.6644, m2 0.2836, m5 0.1379. The fit is 5.5, 11.7 and
+  // 11.8 times below at this grid (0.120, 0.024, 0.012), the 4; m1's error sits on the
+  // pole fans and their rings, where m1 is 18-36 (docs/validation.md).
+  EXPECT_LT(fitted[0], 0.6644 / 4);
   EXPECT_LT(fitted[1], 0.2836 / 4);
   EXPECT_LT(fitted[4], 0.1379 / 4);
   EXPECT_LT(fitted[3], 1e-10) << "m4 = 0 on a body of revolution";
@@ -103,20 +101,20 @@ TEST(FirstWigleyRestoring, NeumannKelvinColumnAndDoubleBodyCorrectionsAgainstTab
   const auto dc = double_body_speed_correction(m, hull_flow(DoubleBodyFlow(m, u), MTermMethod::surface_fit), rho);
   const mesh::PanelMesh finer = mesh::mesh_half_breadth_hull(w, {.panels_length = 120, .panels_girth = 12, .cluster_ends = true});
   const auto dc_finer = double_body_speed_correction(finer, hull_flow(DoubleBodyFlow(finer, u), MTermMethod::surface_fit), rho);
-  // Δc33, Δc51, Δc55 are mesh-converged: 80 x 16 and 120 x 12 agree to 0.3, 1.9 and 0.6 %
-  // (160 x 24 within 0.9 % of 120 x 12). Tolerance 3 %.
+  // Δc33, Δc51, Δc55 are mesh-converged: 80 x 16 and 120 x 12 agree to 0.1, 0.1 and 0.3 %
+  // (160 x 24 within 1.4 % of 120 x 12). Tolerance 3 %.
   for (const auto& [j, k] : {std::pair{2, 2}, std::pair{4, 0}, std::pair{4, 4}}) EXPECT_NEAR(dc(j, k) / dc_finer(j, k), 1.0, 0.03);
-  // Δc33 is within the 10 % of the thesis (measured +6.9 %); Δc51 and Δc55 are not
+  // Δc33 is within the 10 % of the thesis (measured +6.5 %); Δc51 and Δc55 are not
   // (KnownDefects below).
   EXPECT_NEAR(dc(2, 2) / 129.7, 1.0, 0.10);
-  // Δc11 and Δc15 reach about 90-97 N/m and -19 N, 1.4-1.5 times the thesis's 64.11 and -12.83,
+  // Δc11 and Δc15 reach about 81-92 N/m and -18 to -19 N, 1.3-1.5 times the thesis's 64.11 and -12.83,
   // which its uniform 50 x 10 grid could not resolve at the stem; they still move with the mesh.
   EXPECT_GT(dc(0, 0), 64.11);
   EXPECT_LT(dc(0, 4), -12.83);
 }
 
 // The 10 % for Δc51 and Δc55 (thesis table "cij": 39.52 N and 72.77 N m). The converged
-// values are 34.5-35.1 N and 81.8-83.0 N m (-12 %, +13 %). Our thesis-extrapolation on a uniform
+// values are 33.8-34.4 N and 82.3-83.1 N m (-14 %, +13 %). Our thesis-extrapolation on a uniform
 // 40 x 8 grid like the thesis's gives 39.7 and 61.7: its table looks like a coarse-grid value.
 TEST(KnownDefects, DISABLED_FirstWigleyDc51AndDc55WithinTenPercentOfTheThesis) {
   const hull::WigleyHull w(*hull::wigley_form("journee-III"));
