@@ -76,15 +76,23 @@ void wigley() {
     bool cosine;
     baseflow::MTermMethod method;
   };
+  // The thesis's extrapolation on the thesis's centroid collocation, the fit on the solver's
+  // panel averages (as the m_j tables above). Uniform grids like the thesis's converge from above
+  // in Δc51, cosine ones from below.
+  using baseflow::MTermMethod;
   std::printf("| grid | m_j | Δc11 [N/m] | Δc15 [N] | Δc33 [N/m] | Δc51 [N] | Δc55 [N m] |\n|---|---|---|---|---|---|---|\n");
-  for (const Grid g : {Grid{40, 8, false, baseflow::MTermMethod::thesis_extrapolation}, Grid{40, 8, false, baseflow::MTermMethod::surface_fit},
-                       Grid{40, 8, true, baseflow::MTermMethod::surface_fit}, Grid{80, 16, true, baseflow::MTermMethod::surface_fit},
-                       Grid{120, 12, true, baseflow::MTermMethod::surface_fit}, Grid{160, 24, true, baseflow::MTermMethod::surface_fit}}) {
+  for (const Grid g : {Grid{40, 8, false, MTermMethod::thesis_extrapolation}, Grid{50, 10, false, MTermMethod::thesis_extrapolation},
+                       Grid{100, 20, false, MTermMethod::thesis_extrapolation}, Grid{40, 8, false, MTermMethod::surface_fit},
+                       Grid{50, 10, false, MTermMethod::surface_fit}, Grid{100, 20, false, MTermMethod::surface_fit},
+                       Grid{200, 20, false, MTermMethod::surface_fit}, Grid{40, 8, true, MTermMethod::surface_fit},
+                       Grid{80, 16, true, MTermMethod::surface_fit}, Grid{120, 12, true, MTermMethod::surface_fit},
+                       Grid{160, 24, true, MTermMethod::surface_fit}, Grid{240, 24, true, MTermMethod::surface_fit}}) {
     const auto m = mesh::mesh_half_breadth_hull(w, {.panels_length = g.length, .panels_girth = g.girth, .cluster_ends = g.cosine});
-    const auto dc = baseflow::double_body_speed_correction(m, baseflow::hull_flow(baseflow::DoubleBodyFlow(m, u), g.method), rho);
+    const bool thesis = g.method == MTermMethod::thesis_extrapolation;
+    const baseflow::DoubleBodyFlow flow(m, u, true, thesis ? baseflow::Collocation::centroid : baseflow::Collocation::panel_average);
+    const auto dc = baseflow::double_body_speed_correction(m, baseflow::hull_flow(flow, g.method), rho);
     std::printf("| %d × %d %s | %s | %.1f | %.2f | %.1f | %.2f | %.2f |\n", g.length, g.girth, g.cosine ? "cosine" : "uniform",
-                g.method == baseflow::MTermMethod::surface_fit ? "surface fit" : "thesis extrapolation", dc(0, 0), dc(0, 4), dc(2, 2),
-                dc(4, 0), dc(4, 4));
+                thesis ? "thesis extrapolation" : "surface fit", dc(0, 0), dc(0, 4), dc(2, 2), dc(4, 0), dc(4, 4));
     std::fflush(stdout);
   }
   std::printf("| thesis (50 × 10 uniform) | 9-node extrapolation | 64.11 | -12.83 | 129.7 | 39.52 | 72.77 |\n");

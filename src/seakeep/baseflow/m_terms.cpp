@@ -111,8 +111,8 @@ std::vector<Eigen::Matrix3d> thesis_extrapolation(const DoubleBodyFlow& flow) {
 }
 
 // One point of the whole hull surface (mirror images included): the hull point over a centroid,
-// the panel normal, W there, and
-// whether its panel is near a pole (in its fan or touching it), where pole fits leave it out.
+// the panel normal, W there, and whether its panel is near a pole (in its fan or touching it),
+// where pole fits leave it out.
 struct SurfacePoint {
   Vec3 point, normal, velocity;
   bool near_pole;
@@ -149,6 +149,17 @@ PoleNeighbourhood pole_neighbourhood(const mesh::PanelMesh& m) {
   for (std::size_t i = 0; i < m.n_panels(); ++i)
     if (!out.fan[i]) for_each_corner(m.panel(i), [&](const mesh::CornerKey& k) { out.ring[i] = out.ring[i] || fan_corners.contains(k); });
   return out;
+}
+
+// body(i) for every panel index i < n, in parallel where OpenMP is on (dynamic: the fits' costs
+// differ from panel to panel).
+template <class Body>
+void for_each_panel(std::size_t n, const Body& body) {
+  const auto count = static_cast<std::ptrdiff_t>(n);
+#ifdef SEAKEEP_WITH_OPENMP
+#pragma omp parallel for schedule(dynamic, 8)
+#endif
+  for (std::ptrdiff_t i = 0; i < count; ++i) body(static_cast<std::size_t>(i));
 }
 
 // The mirror images of the stored half that make up the whole hull: y (a port half) and z (the
@@ -204,12 +215,7 @@ std::vector<double> hull_heights(const DoubleBodyFlow& flow) {
       for (std::size_t c = 0; c < p.n_vertices(); ++c) corners.push_back({p.vertex(c).cwiseProduct(s), p.normal().cwiseProduct(s)});
   const auto exponents = fit_exponents(2);
   std::vector<double> out(m.n_panels(), 0.0);
-  const auto n = static_cast<std::ptrdiff_t>(m.n_panels());
-#ifdef SEAKEEP_WITH_OPENMP
-#pragma omp parallel for schedule(dynamic, 8)
-#endif
-  for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
+  for_each_panel(m.n_panels(), [&](std::size_t i) {
     const auto& p = m.panel(i);
     const double scale = hull_height_radius * p.diameter();
     std::vector<Eigen::Vector3d> local;  // s1, s2, height, scaled
@@ -231,7 +237,7 @@ std::vector<double> hull_heights(const DoubleBodyFlow& flow) {
     Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
     qr.setThreshold(fit_rank_threshold);
     if (qr.rank() == a.cols()) out[i] = scale * qr.solve(b)(0);  // else too few corners: leave the panel flat
-  }
+  });
   return out;
 }
 
@@ -349,12 +355,7 @@ void surface_fits(const DoubleBodyFlow& flow, const SurfaceFitOptions& options, 
   const auto surface = whole_surface(flow, averages, heights, poles);
   w.resize(m.n_panels());
   h_out.resize(m.n_panels());
-  const auto n = static_cast<std::ptrdiff_t>(m.n_panels());
-#ifdef SEAKEEP_WITH_OPENMP
-#pragma omp parallel for schedule(dynamic, 8)
-#endif
-  for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
+  for_each_panel(m.n_panels(), [&](std::size_t i) {
     const auto& p = m.panel(i);
     // Neighbours within a radius set by the panel's diameter (not the k nearest, which round a
     // pole all lie on one ring and leave the radial derivative undetermined).
@@ -381,7 +382,7 @@ void surface_fits(const DoubleBodyFlow& flow, const SurfaceFitOptions& options, 
     // thesis's tables alike): first order along the normal, a correction of O(sag).
     h_out[i] = fit.h - fit.height * fit.dh_dn;
     w[i] = averages[i].velocity - heights[i] * (fit.h * p.normal());
-  }
+  });
 }
 
 }  // namespace

@@ -114,8 +114,9 @@ TEST(FirstWigleyRestoring, NeumannKelvinColumnAndDoubleBodyCorrectionsAgainstTab
 }
 
 // The 10 % for Δc51 and Δc55 (thesis table "cij": 39.52 N and 72.77 N m). The converged
-// values are 33.8-34.4 N and 82.3-83.1 N m (-14 %, +13 %). Our thesis-extrapolation on a uniform
-// 40 x 8 grid like the thesis's gives 39.7 and 61.7: its table looks like a coarse-grid value.
+// values are 34.3 N (cosine grids to 240 x 24; uniform ones still falling, 36.6 at 200 x 20) and
+// 83 N m (-13 %, +14 %). Our thesis-extrapolation on the thesis's own 50 x 10 uniform grid gives
+// 39.1 and 67.1 (-1.2 %, -8 %): the table is the thesis's method on its coarse grid.
 TEST(KnownDefects, DISABLED_FirstWigleyDc51AndDc55WithinTenPercentOfTheThesis) {
   const hull::WigleyHull w(*hull::wigley_form("journee-III"));
   const mesh::PanelMesh m = mesh::mesh_half_breadth_hull(w, {.panels_length = 80, .panels_girth = 16, .cluster_ends = true});
