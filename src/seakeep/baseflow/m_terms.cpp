@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace seakeep::baseflow {
@@ -180,10 +181,11 @@ std::vector<SurfacePoint> whole_surface(const DoubleBodyFlow& flow, const std::v
                                         const PoleNeighbourhood& poles) {
   const mesh::PanelMesh& m = flow.hull();
   std::vector<SurfacePoint> out;
+  const auto mirrors = mirror_signs(flow);
   for (std::size_t i = 0; i < m.n_panels(); ++i) {
     const auto& p = m.panel(i);
     const Vec3 on_hull = p.centroid() + heights[i] * p.normal();
-    for (const Vec3& s : mirror_signs(flow))
+    for (const Vec3& s : mirrors)
       out.push_back({on_hull.cwiseProduct(s), p.normal().cwiseProduct(s), averages[i].velocity.cwiseProduct(s), poles.fan[i] || poles.ring[i]});
   }
   return out;
@@ -200,6 +202,29 @@ std::vector<std::array<int, 2>> fit_exponents(int degree) {
   return out;
 }
 
+// Weighted least-squares fit of polynomials of total degree `degree` in the scaled tangent
+// coordinates (s1, s2) of `points` to the columns of `values`, weight 1 / (1 + 4 s²) so that the
+// nearest points count most. Coefficients in fit_exponents' order; none where the points cannot
+// support a degree above 1 (rank test), the last resort being taken as it comes.
+std::optional<Eigen::MatrixXd> weighted_polynomial_fit(const std::vector<Eigen::Vector2d>& points, const Eigen::MatrixXd& values, int degree) {
+  const auto exponents = fit_exponents(degree);
+  const auto k = static_cast<Eigen::Index>(points.size());
+  Eigen::MatrixXd a(k, static_cast<Eigen::Index>(exponents.size()));
+  Eigen::MatrixXd b(k, values.cols());
+  for (Eigen::Index r = 0; r < k; ++r) {
+    const Eigen::Vector2d& s = points[static_cast<std::size_t>(r)];
+    const double weight = 1.0 / (1.0 + 4.0 * s.squaredNorm());
+    for (Eigen::Index j = 0; j < a.cols(); ++j)
+      a(r, j) = weight * std::pow(s.x(), exponents[static_cast<std::size_t>(j)][0]) * std::pow(s.y(), exponents[static_cast<std::size_t>(j)][1]);
+    b.row(r) = weight * values.row(r);
+  }
+  if (degree == 1) return Eigen::MatrixXd(a.colPivHouseholderQr().solve(b));
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
+  qr.setThreshold(fit_rank_threshold);
+  if (qr.rank() < a.cols()) return std::nullopt;
+  return Eigen::MatrixXd(qr.solve(b));
+}
+
 // Height of the hull above each panel's centroid along its normal: the sag of the flat panel
 // under the curved hull, from a weighted quadratic fit of the heights of the vertices (which lie
 // on the hull) of the panels of the same face within hull_height_radius diameters. The panel W
@@ -210,33 +235,25 @@ std::vector<double> hull_heights(const DoubleBodyFlow& flow) {
     Vec3 point, normal;
   };
   std::vector<Corner> corners;
+  const auto mirrors = mirror_signs(flow);
   for (const auto& p : m.panels())
-    for (const Vec3& s : mirror_signs(flow))
+    for (const Vec3& s : mirrors)
       for (std::size_t c = 0; c < p.n_vertices(); ++c) corners.push_back({p.vertex(c).cwiseProduct(s), p.normal().cwiseProduct(s)});
-  const auto exponents = fit_exponents(2);
   std::vector<double> out(m.n_panels(), 0.0);
   for_each_panel(m.n_panels(), [&](std::size_t i) {
     const auto& p = m.panel(i);
     const double scale = hull_height_radius * p.diameter();
-    std::vector<Eigen::Vector3d> local;  // s1, s2, height, scaled
+    std::vector<Eigen::Vector2d> local;  // s1, s2, scaled
+    std::vector<double> height;          // scaled
     for (const Corner& c : corners) {
       const Vec3 offset = c.point - p.centroid();
-      if (offset.squaredNorm() <= scale * scale && c.normal.dot(p.normal()) > same_face_cosine)
-        local.emplace_back(p.tangent1().dot(offset) / scale, p.tangent2().dot(offset) / scale, p.normal().dot(offset) / scale);
+      if (offset.squaredNorm() <= scale * scale && c.normal.dot(p.normal()) > same_face_cosine) {
+        local.emplace_back(p.tangent1().dot(offset) / scale, p.tangent2().dot(offset) / scale);
+        height.push_back(p.normal().dot(offset) / scale);
+      }
     }
-    const auto k = static_cast<Eigen::Index>(local.size());
-    Eigen::MatrixXd a(k, static_cast<Eigen::Index>(exponents.size()));
-    Eigen::VectorXd b(k);
-    for (Eigen::Index r = 0; r < k; ++r) {
-      const auto& l = local[static_cast<std::size_t>(r)];
-      const double weight = 1.0 / (1.0 + 4.0 * (l.x() * l.x() + l.y() * l.y()));
-      for (Eigen::Index j = 0; j < a.cols(); ++j)
-        a(r, j) = weight * std::pow(l.x(), exponents[static_cast<std::size_t>(j)][0]) * std::pow(l.y(), exponents[static_cast<std::size_t>(j)][1]);
-      b(r) = weight * l.z();
-    }
-    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
-    qr.setThreshold(fit_rank_threshold);
-    if (qr.rank() == a.cols()) out[i] = scale * qr.solve(b)(0);  // else too few corners: leave the panel flat
+    const auto fit = weighted_polynomial_fit(local, Eigen::Map<const Eigen::VectorXd>(height.data(), static_cast<Eigen::Index>(height.size())), 2);
+    if (fit) out[i] = scale * (*fit)(0, 0);  // else too few corners: leave the panel flat
   });
   return out;
 }
@@ -254,36 +271,22 @@ struct LocalFit {
 LocalFit fitted_gradient(const mesh::Panel& p, const std::vector<SurfacePoint>& surface, const std::vector<std::size_t>& near, double scale,
                          int degree) {
   const Vec3 &t1 = p.tangent1(), &t2 = p.tangent2(), &nn = p.normal();
-  const auto k = static_cast<Eigen::Index>(near.size());
-  Eigen::MatrixXd c;
-  int fitted_degree = 1;
-  for (int d = degree; d >= 1; --d) {
-    const auto exponents = fit_exponents(d);
-    const auto terms = static_cast<Eigen::Index>(exponents.size());
-    Eigen::MatrixXd a(k, terms);
-    Eigen::MatrixXd b(k, 4);  // W and the height ζ of the neighbour above the panel's plane
-    for (Eigen::Index r = 0; r < k; ++r) {
-      const SurfacePoint& sp = surface[near[static_cast<std::size_t>(r)]];
-      const Vec3 offset = sp.point - p.centroid();
-      const double s1 = t1.dot(offset) / scale, s2 = t2.dot(offset) / scale;
-      const double weight = 1.0 / (1.0 + 4.0 * (s1 * s1 + s2 * s2));
-      for (Eigen::Index j = 0; j < terms; ++j)
-        a(r, j) = weight * std::pow(s1, exponents[static_cast<std::size_t>(j)][0]) * std::pow(s2, exponents[static_cast<std::size_t>(j)][1]);
-      b.block(r, 0, 1, 3) = weight * sp.velocity.transpose();
-      b(r, 3) = weight * nn.dot(offset) / scale;
-    }
-    fitted_degree = d;
-    if (d == 1) {
-      c = a.colPivHouseholderQr().solve(b);
-      break;
-    }
-    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
-    qr.setThreshold(fit_rank_threshold);
-    if (qr.rank() == terms) {
-      c = qr.solve(b);
-      break;
-    }
+  std::vector<Eigen::Vector2d> at;  // s1, s2, scaled
+  Eigen::MatrixXd values(static_cast<Eigen::Index>(near.size()), 4);  // W and the height ζ above the panel's plane, scaled
+  for (std::size_t r = 0; r < near.size(); ++r) {
+    const SurfacePoint& sp = surface[near[r]];
+    const Vec3 offset = sp.point - p.centroid();
+    at.emplace_back(t1.dot(offset) / scale, t2.dot(offset) / scale);
+    values.block(static_cast<Eigen::Index>(r), 0, 1, 3) = sp.velocity.transpose();
+    values(static_cast<Eigen::Index>(r), 3) = nn.dot(offset) / scale;
   }
+  Eigen::MatrixXd c;
+  int fitted_degree = degree;
+  for (; fitted_degree >= 1; --fitted_degree)
+    if (auto fit = weighted_polynomial_fit(at, values, fitted_degree)) {
+      c = std::move(*fit);
+      break;
+    }
   // The fitted derivatives follow the surface through the neighbours, whose tangents are
   // T_a = t_a + (dζ/ds_a) n, not the panel's own t_a: H T_a = dW/ds_a. The two differ by the
   // tilt of the panel against that surface (a pole triangle's plane, say), a first-order error
@@ -332,7 +335,7 @@ LocalFit fitted_gradient(const mesh::Panel& p, const std::vector<SurfacePoint>& 
     }
   Eigen::Matrix3d d3;  // D(e_i, e_j, e3)
   d3(0, 0) = e3.dot(v[0][0]);
-  d3(0, 1) = d3(1, 0) = 0.5 * (e3.dot(v[0][1]) + e3.dot(v[1][0]));
+  d3(0, 1) = d3(1, 0) = e3.dot(v[0][1]);
   d3(1, 1) = e3.dot(v[1][1]);
   d3(0, 2) = d3(2, 0) = -(e1.dot(v[0][0]) + e2.dot(v[1][0]));
   d3(1, 2) = d3(2, 1) = -(e1.dot(v[0][1]) + e2.dot(v[1][1]));
