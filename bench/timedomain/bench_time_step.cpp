@@ -3,8 +3,9 @@
 
 // The cost of the time-domain solver (issue 7): Journée III (L = 3 m, hull 50 x 10 half panels)
 // at Fr 0.3, free surface 0.8 L ahead, 1.6 L behind, 1.4 L aside, over densities giving
-// N = 1000 ... 4800 unknowns. Per density: the RK4 step of one problem (the wave resistance)
-// and of eight problems advancing together (forced motions at several frequencies and modes),
+// N = 1000 ... 8100 unknowns. Per density: the RK4 step of one problem (the wave resistance),
+// of two (forced heave and pitch, as bench/timedomain/forced_motion_convergence runs them) and of
+// eight advancing together (forced motions at several frequencies and modes),
 // and the LAPACK LU (dgetrf) of a real N x N matrix measured in the same run, the reference of
 // "1000 steps in less than 20 factorization times".
 //
@@ -86,9 +87,11 @@ void run_steps(benchmark::State& state, int n_problems) {
 }
 
 void BM_TimeStep(benchmark::State& state) { run_steps(state, 1); }
+void BM_TimeStepTwoProblems(benchmark::State& state) { run_steps(state, 2); }
 void BM_TimeStepEightProblems(benchmark::State& state) { run_steps(state, 8); }
 
-BENCHMARK(BM_TimeStep)->Arg(10)->Arg(15)->Arg(20)->Arg(25)->Arg(30)->Iterations(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TimeStep)->Arg(10)->Arg(15)->Arg(20)->Arg(25)->Arg(30)->Arg(40)->Iterations(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TimeStepTwoProblems)->Arg(20)->Arg(30)->Arg(40)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TimeStepEightProblems)->Arg(10)->Arg(20)->Arg(30)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

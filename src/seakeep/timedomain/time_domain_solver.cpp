@@ -22,17 +22,31 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// [top ; bottom] row concatenation.
-Eigen::MatrixXd rows(const Eigen::MatrixXd& top, const Eigen::MatrixXd& bottom) {
-  Eigen::MatrixXd m(top.rows() + bottom.rows(), top.cols());
-  m << top, bottom;
-  return m;
-}
 // [left | right] column concatenation.
 Eigen::MatrixXd columns(const Eigen::MatrixXd& left, const Eigen::MatrixXd& right) {
   Eigen::MatrixXd m(left.rows(), left.cols() + right.cols());
   m << left, right;
   return m;
+}
+// dst = [left | right]^T, written in place: the N x N and n_fs x N blocks are not copied first.
+void assign_transposed(Eigen::Ref<Eigen::MatrixXd> dst, const Eigen::Ref<const Eigen::MatrixXd>& left,
+                       const Eigen::Ref<const Eigen::MatrixXd>& right) {
+  dst.topRows(left.cols()) = left.transpose();
+  dst.bottomRows(right.cols()) = right.transpose();
+}
+
+// P^T R for a tall P (N x m, contiguous columns) and a thin R (N x k, a few problems): one pass
+// over P, its columns shared among the threads. Eigen's GEMM packs all of P on every call on one
+// thread: 4 to 13 times slower with two problems at N = 2400 ... 8100 (bench_time_step).
+Eigen::MatrixXd transposed_times(const Eigen::Ref<const Eigen::MatrixXd>& p, const Eigen::Ref<const Eigen::MatrixXd>& r) {
+  Eigen::MatrixXd out(p.cols(), r.cols());
+  const Eigen::Index m = p.cols();
+#ifdef SEAKEEP_WITH_OPENMP
+#pragma omp parallel for schedule(static) if (p.size() >= 262144)
+#endif
+  for (Eigen::Index j = 0; j < m; ++j)
+    for (Eigen::Index c = 0; c < r.cols(); ++c) out(j, c) = p.col(j).dot(r.col(c));
+  return out;
 }
 
 }  // namespace
@@ -101,76 +115,85 @@ TimeDomainSolver::TimeDomainSolver(const mesh::PanelMesh& hull, const freesurfac
     for (Eigen::Index r = 0; r < 3; ++r) weight(i, r) = 2.0 * panel.area() * normals_(i, modes_[static_cast<std::size_t>(r)]);
   }
 
-  const auto hull_points = influence::panel_centroids(hull);
-  const auto hull_normals = influence::panel_normals(hull);
-  const auto fs_points = influence::panel_centroids(grid.mesh());
-  influence::AssemblyOptions on_hull;
-  on_hull.blocks.normal_velocity = true;
-  on_hull.images.y = parity;
-  on_hull.side = influence::PlaneSide::positive;  // fluid side of the hull panels
-  on_hull.target_normals = hull_normals;
-  influence::AssemblyOptions on_fs;
-  on_fs.blocks.gradient = derivatives_ == SurfaceDerivatives::thesis;
-  on_fs.images.y = parity;
-  on_fs.side = influence::PlaneSide::negative;  // z = 0-: phi_z = -sigma/2 on the own panel
-  const auto hb = influence::assemble_influence_blocks(hull_points, hull, on_hull);
-  const auto hf = influence::assemble_influence_blocks(hull_points, grid.mesh(), on_hull);
-  const auto fb = influence::assemble_influence_blocks(fs_points, hull, on_fs);
-  const auto ff = influence::assemble_influence_blocks(fs_points, grid.mesh(), on_fs);
-  constexpr std::size_t xx = 0;  // influence::gradient_components
-  // A^T, and the right-hand sides of A^T X = [K1z (; K1x (; K2xx))]_FS^T and the force rows^T.
-  const Eigen::MatrixXd a = rows(columns(hb.kn, hf.kn), columns(fb.k0, ff.k0));
-  const Eigen::Index n_blocks = derivatives_ == SurfaceDerivatives::finite_difference ? 1
-                                : derivatives_ == SurfaceDerivatives::panel            ? 2
-                                                                                       : 3;
-  const auto n_side = static_cast<Eigen::Index>(beside_hull_.size());
-  dy_column_ = n_blocks * nf + n_side;
-  const Eigen::Index n_rows = dy_column_ + (db != nullptr ? nf : 0);
-  Eigen::MatrixXd rhs(n, n_rows + 6);
-  // The sheet's d_y rows: beside the hull (the differences' correction) and, for the double body, everywhere.
-  const Eigen::MatrixXd ky = n_side > 0 || db != nullptr ? columns(fb.k1[1], ff.k1[1]) : Eigen::MatrixXd();
-  if (db != nullptr) {
-    // d_y over all centroids from the sheet, and the base flow on z = 0 at U = 1.
-    rhs.middleCols(dy_column_, nf) = ky.transpose();
-    const auto flow = freesurface::surface_flow(*db, fs_points);
-    u_unit_.resize(nf);
-    v_unit_.resize(nf);
-    phi_zz_unit_.resize(nf);
-    dx_w2_unit_.resize(nf);
-    dy_w2_unit_.resize(nf);
-    for (Eigen::Index p = 0; p < nf; ++p) {
-      const auto& f = flow[static_cast<std::size_t>(p)];
-      u_unit_(p) = unit * f.u;
-      v_unit_(p) = unit * f.v;
-      phi_zz_unit_(p) = unit * f.phi_zz;
-      dx_w2_unit_(p) = unit * unit * f.dx_w2;
-      dy_w2_unit_(p) = unit * unit * f.dy_w2;
+  // A^T and the right-hand sides of A^T X = [K1z (; K1x (; K2xx))]_FS^T and the force rows^T. The
+  // influence blocks live only in this scope, so they are freed before the LU (peak memory).
+  Eigen::MatrixXd at, rhs;
+  Eigen::Index n_rows = 0;
+  {
+    const auto hull_points = influence::panel_centroids(hull);
+    const auto hull_normals = influence::panel_normals(hull);
+    const auto fs_points = influence::panel_centroids(grid.mesh());
+    influence::AssemblyOptions on_hull;
+    on_hull.blocks.normal_velocity = true;
+    on_hull.images.y = parity;
+    on_hull.side = influence::PlaneSide::positive;  // fluid side of the hull panels
+    on_hull.target_normals = hull_normals;
+    influence::AssemblyOptions on_fs;
+    on_fs.blocks.gradient = derivatives_ == SurfaceDerivatives::thesis;
+    on_fs.images.y = parity;
+    on_fs.side = influence::PlaneSide::negative;  // z = 0-: phi_z = -sigma/2 on the own panel
+    const auto hb = influence::assemble_influence_blocks(hull_points, hull, on_hull);
+    const auto hf = influence::assemble_influence_blocks(hull_points, grid.mesh(), on_hull);
+    const auto fb = influence::assemble_influence_blocks(fs_points, hull, on_fs);
+    const auto ff = influence::assemble_influence_blocks(fs_points, grid.mesh(), on_fs);
+    constexpr std::size_t xx = 0;  // influence::gradient_components
+    at.resize(n, n);
+    assign_transposed(at.leftCols(nb), hb.kn, hf.kn);
+    assign_transposed(at.rightCols(nf), fb.k0, ff.k0);
+    const Eigen::Index n_blocks = derivatives_ == SurfaceDerivatives::finite_difference ? 1
+                                  : derivatives_ == SurfaceDerivatives::panel            ? 2
+                                                                                         : 3;
+    const auto n_side = static_cast<Eigen::Index>(beside_hull_.size());
+    dy_column_ = n_blocks * nf + n_side;
+    n_rows = dy_column_ + (db != nullptr ? nf : 0);
+    rhs.resize(n, n_rows + 6);
+    // The sheet's d_y rows: beside the hull (the differences' correction) and, for the double body, everywhere.
+    if (db != nullptr) {
+      // d_y over all centroids from the sheet, and the base flow on z = 0 at U = 1.
+      assign_transposed(rhs.middleCols(dy_column_, nf), fb.k1[1], ff.k1[1]);
+      const auto flow = freesurface::surface_flow(*db, fs_points);
+      u_unit_.resize(nf);
+      v_unit_.resize(nf);
+      phi_zz_unit_.resize(nf);
+      dx_w2_unit_.resize(nf);
+      dy_w2_unit_.resize(nf);
+      for (Eigen::Index p = 0; p < nf; ++p) {
+        const auto& f = flow[static_cast<std::size_t>(p)];
+        u_unit_(p) = unit * f.u;
+        v_unit_(p) = unit * f.v;
+        phi_zz_unit_(p) = unit * f.phi_zz;
+        dx_w2_unit_(p) = unit * unit * f.dx_w2;
+        dy_w2_unit_(p) = unit * unit * f.dy_w2;
+      }
     }
+    if (n_side > 0) {
+      // d_y beside the hull from the sheet (K1y A^-1): only the -y' d_y correction of those rows.
+      for (Eigen::Index r = 0; r < n_side; ++r) {
+        const auto panel = static_cast<Eigen::Index>(beside_hull_[static_cast<std::size_t>(r)].panel);
+        assign_transposed(rhs.col(n_blocks * nf + r), fb.k1[1].row(panel), ff.k1[1].row(panel));
+      }
+    }
+    assign_transposed(rhs.middleCols(0, nf), fb.k1[2], ff.k1[2]);
+    if (n_blocks > 1) assign_transposed(rhs.middleCols(nf, nf), fb.k1[0], ff.k1[0]);
+    if (n_blocks > 2) assign_transposed(rhs.middleCols(2 * nf, nf), fb.k2[xx], ff.k2[xx]);
+    rhs.middleCols(n_rows, 3) = env_.rho * (columns(hb.k0, hf.k0).transpose() * weight);
+    // rho int (w_B . grad phi) n_k dS: the fluid-side gradient rows weighted by the base flow at U = 1.
+    rhs.middleCols(n_rows + 3, 3).setZero();
+    for (std::size_t c = 0; c < 3; ++c)
+      if (!w_unit.col(static_cast<Eigen::Index>(c)).isZero(0.0))
+        rhs.middleCols(n_rows + 3, 3) += env_.rho * (columns(hb.k1[c], hf.k1[c]).transpose() *
+                                                     (w_unit.col(static_cast<Eigen::Index>(c)).asDiagonal() * weight));
   }
-  if (n_side > 0) {
-    // d_y beside the hull from the sheet (K1y A^-1): only the -y' d_y correction of those rows.
-    for (Eigen::Index r = 0; r < n_side; ++r)
-      rhs.col(n_blocks * nf + r) = ky.row(static_cast<Eigen::Index>(beside_hull_[static_cast<std::size_t>(r)].panel)).transpose();
-  }
-  rhs.middleCols(0, nf) = columns(fb.k1[2], ff.k1[2]).transpose();
-  if (n_blocks > 1) rhs.middleCols(nf, nf) = columns(fb.k1[0], ff.k1[0]).transpose();
-  if (n_blocks > 2) rhs.middleCols(2 * nf, nf) = columns(fb.k2[xx], ff.k2[xx]).transpose();
-  rhs.middleCols(n_rows, 3) = env_.rho * (columns(hb.k0, hf.k0).transpose() * weight);
-  // rho int (w_B . grad phi) n_k dS: the fluid-side gradient rows weighted by the base flow at U = 1.
-  rhs.middleCols(n_rows + 3, 3).setZero();
-  for (std::size_t c = 0; c < 3; ++c)
-    if (!w_unit.col(static_cast<Eigen::Index>(c)).isZero(0.0))
-      rhs.middleCols(n_rows + 3, 3) += env_.rho * (columns(hb.k1[c], hf.k1[c]).transpose() *
-                                                   (w_unit.col(static_cast<Eigen::Index>(c)).asDiagonal() * weight));
   build_seconds_ = seconds_since(t0);
 
   const auto t1 = Clock::now();
-  const DenseLu<double> lu(a.transpose());
+  const DenseLu<double> lu(std::move(at));
   factor_seconds_ = seconds_since(t1);
   const auto t2 = Clock::now();
-  Eigen::MatrixXd x = lu.solve(rhs);
-  pt_ = x.leftCols(n_rows);
-  force_t_ = x.rightCols(6);
+  pt_ = lu.solve(rhs);
+  rhs.resize(0, 0);
+  force_t_ = pt_.rightCols(6);
+  pt_.conservativeResize(Eigen::NoChange, n_rows);
   precompute_seconds_ = seconds_since(t2);
 }
 
@@ -203,14 +226,14 @@ void TimeDomainSolver::rates(std::span<const Problem> problems, double t, const 
     }
   }
   r.bottomRows(nf) = phi;
-  const Eigen::MatrixXd d = pt_.transpose() * r;  // phi_z (, phi_x (, phi_xx))
+  const Eigen::MatrixXd d = transposed_times(pt_, r);  // phi_z (, phi_x (, phi_xx))
   const auto phi_z = d.topRows(nf);
   if (derivatives_ == SurfaceDerivatives::finite_difference) {
     Eigen::MatrixXd phi_x = dx_ * phi, eta_x = dx_ * eta;
     if (!beside_hull_.empty()) {
       const auto n_side = static_cast<Eigen::Index>(beside_hull_.size());
       const auto phi_y = d.middleRows(nf, n_side);  // the rows of P^T r beside the hull
-      const Eigen::MatrixXd eta_y = pt_.block(nb, nf, nf, n_side).transpose() * eta;
+      const Eigen::MatrixXd eta_y = transposed_times(pt_.block(nb, nf, nf, n_side), eta);
       for (Eigen::Index q = 0; q < n_side; ++q) {
         const auto& side = beside_hull_[static_cast<std::size_t>(q)];
         phi_x.row(static_cast<Eigen::Index>(side.panel)) -= side.slope * phi_y.row(q);
@@ -222,7 +245,7 @@ void TimeDomainSolver::rates(std::span<const Problem> problems, double t, const 
       eta_t = phi_z + eta_x * u.asDiagonal();
     } else {  // double body (SolverOptions::double_body)
       const auto phi_y = d.middleRows(dy_column_, nf);
-      const Eigen::MatrixXd eta_y = pt_.block(nb, dy_column_, nf, nf).transpose() * eta;
+      const Eigen::MatrixXd eta_y = transposed_times(pt_.block(nb, dy_column_, nf, nf), eta);
       const Eigen::MatrixXd w_phi = u_unit_.asDiagonal() * phi_x + v_unit_.asDiagonal() * phi_y;
       const Eigen::MatrixXd w_eta = u_unit_.asDiagonal() * eta_x + v_unit_.asDiagonal() * eta_y;
       const Eigen::MatrixXd w2_phi = dx_w2_unit_.asDiagonal() * phi_x + dy_w2_unit_.asDiagonal() * phi_y;
@@ -235,11 +258,11 @@ void TimeDomainSolver::rates(std::span<const Problem> problems, double t, const 
     phi_t = phi_x * u.asDiagonal() - g * eta;
     if (derivatives_ == SurfaceDerivatives::panel) {
       // eta_x: the in-plane x-derivative of the sheet whose trace is eta.
-      eta_t = phi_z + (pt_.block(nb, nf, nf, nf).transpose() * eta) * u.asDiagonal();
+      eta_t = phi_z + transposed_times(pt_.block(nb, nf, nf, nf), eta) * u.asDiagonal();
     } else {
       // eta_x = -(phi_tx - U phi_xx) / g (the thesis; erratum E7 for the sign).
       r_dot.bottomRows(nf) = phi_t;
-      const Eigen::MatrixXd phi_tx = pt_.middleCols(nf, nf).transpose() * r_dot;
+      const Eigen::MatrixXd phi_tx = transposed_times(pt_.middleCols(nf, nf), r_dot);
       eta_t = phi_z - (phi_tx - d.bottomRows(nf) * u.asDiagonal()) * (u / g).asDiagonal();
     }
   }

@@ -4,14 +4,13 @@
 // Forced heave and pitch of the thesis's first Wigley (Journée III, L = 3 m, hull 50 x 10 half
 // panels) at Fr 0.3, omega sqrt(L/g) = 3 and 4.375 (the thesis's time-domain cases, ch. 7 figures
 // heavemono/pitchmono; theory/4 §2): a33, b33, a55, b55 from the time-domain Neumann-Kelvin solver
-// (RK4, amplitude ramped over 2 periods, Fourier coefficients over the last 4 periods of 12) against
-// the frequency-domain Neumann-Kelvin solver on the same hull mesh at 25 free-surface panels per
-// length. Tolerance 5 % (issue 7) for a33, b33, a55 at 25 panels/L. The pitch damping b55
-// converges at first order in the panel size (-21, -14, -9.6, -7.6 % at 10, 15, 20, 25 panels/L
-// at omega' = 3; SOURCE.md): it does not meet 5 % on grids this test can afford, and is compared as
-// its first-order (Richardson) extrapolation from 15 and 25 panels/L, (25 b25 - 15 b15) / 10,
-// within 5 %, after checking that the error shrinks at least as 1/h between the two.
-// Measured: SOURCE.md.
+// (RK4, amplitude ramped over 2 periods, Fourier coefficients over the last 4 periods of 12) at 35
+// free-surface panels per length against the frequency-domain Neumann-Kelvin solver on the same
+// hull mesh at 80 panels per length. Tolerance 5 % (issue 7) on all four. Each solver is refined in
+// its own free surface: the time domain's b55 moves by +0.6 % from 35 to 60 panels/L, the frequency
+// domain's (shifted collocation) keeps falling, by 0.6-1.0 % per 20 panels/L up to 140
+// (bench/frequency/forced_motion_reference_convergence.cpp), toward the time domain's. At the same
+// density all four meet 5 % from 60 panels/L, a grid too large for a test. Measured: SOURCE.md.
 
 #include "seakeep/frequency/rankine_solver.hpp"
 #include "seakeep/hull/wigley.hpp"
@@ -76,10 +75,10 @@ TEST(ForcedMotions, HeaveAndPitchCoefficientsMatchTheFrequencyDomainSolver) {
   const double rv = env.rho * hs.volume;
   const std::array<double, 2> omegas{3.0 / tn, 4.375 / tn};
   const std::array<double, 2> amplitudes{0.01, 0.01 / length};
-  const freesurface::FreeSurfaceGrid fd_grid(wl, {.upstream = 0.4, .downstream = 0.8, .side = 1.6, .panels_per_length = 25});
+  // Above 6000 unknowns (here 23 028) the frequency domain takes the compressed path.
+  const freesurface::FreeSurfaceGrid fd_grid(wl, {.upstream = 0.4, .downstream = 0.8, .side = 1.6, .panels_per_length = 80});
   const frequency::RankineSolver fd(hull, fd_grid, speed, env);
-  const Coefficients coarse = time_domain(hull, wl, 15, speed, omegas, amplitudes);
-  const Coefficients fine = time_domain(hull, wl, 25, speed, omegas, amplitudes);
+  const Coefficients td = time_domain(hull, wl, 35, speed, omegas, amplitudes);
 
   const double tolerance = 0.05;
   for (std::size_t w = 0; w < 2; ++w) {
@@ -87,21 +86,13 @@ TEST(ForcedMotions, HeaveAndPitchCoefficientsMatchTheFrequencyDomainSolver) {
     for (std::size_t m = 0; m < 2; ++m) {
       const int k = modes[m];
       const double a_ref = ref.added_mass(k, k), b_ref = ref.damping(k, k);
-      const double a = fine[w][m].added_mass, b = fine[w][m].damping;
+      const double a = td[w][m].added_mass, b = td[w][m].damping;
       const double scale = m == 0 ? rv : rv * length * length;
-      std::printf("omega' %.3f, mode %d: TD 15/25 panels/L a %.5f %.5f b %.5f %.5f; FD a %.5f b %.5f (25: %+.2f %%, %+.2f %%)\n",
-                  omegas[w] * tn, k + 1, coarse[w][m].added_mass / scale, a / scale, coarse[w][m].damping / scale * tn,
-                  b / scale * tn, a_ref / scale, b_ref / scale * tn, 100 * (a / a_ref - 1), 100 * (b / b_ref - 1));
-      EXPECT_NEAR(a / a_ref, 1.0, tolerance) << "omega' " << omegas[w] * tn << " mode " << k + 1;
-      if (k == 2) {
-        EXPECT_NEAR(b / b_ref, 1.0, tolerance) << "omega' " << omegas[w] * tn << " b33";
-        continue;
-      }
-      const double b_coarse = coarse[w][m].damping;
-      const double extrapolated = (25 * b - 15 * b_coarse) / 10;
-      std::printf("  b55 extrapolated %.5f (%+.2f %%)\n", extrapolated / scale * tn, 100 * (extrapolated / b_ref - 1));
-      EXPECT_LE(std::abs(b / b_ref - 1), 15.0 / 25.0 * std::abs(b_coarse / b_ref - 1) * 1.1) << "first-order convergence";
-      EXPECT_NEAR(extrapolated / b_ref, 1.0, tolerance) << "omega' " << omegas[w] * tn << " b55 extrapolated";
+      std::printf("omega' %.3f, mode %d: TD a %.5f b %.5f; FD a %.5f b %.5f (%+.2f %%, %+.2f %%)\n", omegas[w] * tn,
+                  k + 1, a / scale, b / scale * tn, a_ref / scale, b_ref / scale * tn, 100 * (a / a_ref - 1),
+                  100 * (b / b_ref - 1));
+      EXPECT_NEAR(a / a_ref, 1.0, tolerance) << "omega' " << omegas[w] * tn << " a" << k + 1 << k + 1;
+      EXPECT_NEAR(b / b_ref, 1.0, tolerance) << "omega' " << omegas[w] * tn << " b" << k + 1 << k + 1;
     }
   }
 }
