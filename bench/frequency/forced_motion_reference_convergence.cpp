@@ -13,10 +13,8 @@
 //      [automatic|dense|compressed] [ACA tolerance] [GMRES tolerance]
 
 #include "arguments.hpp"
+#include "../journee_iii.hpp"
 #include "seakeep/frequency/rankine_solver.hpp"
-#include "seakeep/hull/wigley.hpp"
-#include "seakeep/hydrostatics/hydrostatics.hpp"
-#include "seakeep/mesh/hull_meshing.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -42,22 +40,16 @@ int main(int argc, char** argv) {
   if (argc > 7) solver_options.compression_tolerance = std::stod(argv[7]);
   if (argc > 8) solver_options.gmres_tolerance = std::stod(argv[8]);
   const Environment env;
-  const mesh::PanelMesh hull = mesh::mesh_half_breadth_hull(hull::WigleyHull(*hull::wigley_form("journee-III")),
-                                                            {.panels_length = hull_length, .panels_girth = hull_girth});
-  const auto hs = hydrostatics::compute_hydrostatics(hull);
-  const auto wl = freesurface::waterline_of(hull);
-  const double length = wl.x.back() - wl.x.front();
-  const double speed = 0.3 * std::sqrt(env.g * length);
-  const double rv = env.rho * hs.volume;
-  const double tn = std::sqrt(length / env.g);
+  const bench::JourneeIII ship = bench::journee_iii(0.3, hull_length, hull_girth, env);
+  const double tn = ship.time_scale;
   std::printf("Journee III, Fr 0.3, U = %.4f m/s, hull %zu panels (half), Neumann-Kelvin, shifted collocation, "
               "grid %g L ahead, %g L behind, %g L aside; linear solver %s (ACA %g, GMRES %g)\n",
-              speed, hull.n_panels(), extent[0], extent[1], extent[2], kind.c_str(), solver_options.compression_tolerance,
+              ship.speed, ship.hull.n_panels(), extent[0], extent[1], extent[2], kind.c_str(), solver_options.compression_tolerance,
               solver_options.gmres_tolerance);
   for (const double ppl : ppls) {
     const auto t0 = Clock::now();
-    const freesurface::FreeSurfaceGrid grid(wl, {.upstream = extent[0], .downstream = extent[1], .side = extent[2], .panels_per_length = ppl});
-    const frequency::RankineSolver fd(hull, grid, speed, env, frequency::Vec3::Zero(), frequency::ForceForm::pressure, {},
+    const freesurface::FreeSurfaceGrid grid(ship.waterline, {.upstream = extent[0], .downstream = extent[1], .side = extent[2], .panels_per_length = ppl});
+    const frequency::RankineSolver fd(ship.hull, grid, ship.speed, env, frequency::Vec3::Zero(), frequency::ForceForm::pressure, {},
                                       frequency::HullCollocation::centroid, solver_options);
     const double build = std::chrono::duration<double>(Clock::now() - t0).count();
     for (const double w_nd : omegas_nd) {
@@ -66,7 +58,7 @@ int main(int argc, char** argv) {
       const double solve = std::chrono::duration<double>(Clock::now() - t1).count();
       const auto& a = r.radiation.added_mass;
       const auto& b = r.radiation.damping;
-      const double s55 = rv * length * length;
+      const double rv = ship.rho_volume, s55 = rv * ship.length * ship.length;
       std::printf("ppl %g N %zu (fs %zu) w' %.3f: a33 %.4f b33 %.4f a55 %.5f b55 %.5f | build %.1f s, solve %.1f s, "
                   "iterations %d/%d\n",
                   ppl, fd.n_unknowns(), fd.n_free_surface(), w_nd, a(2, 2) / rv, b(2, 2) / rv * tn, a(4, 4) / s55,

@@ -135,6 +135,30 @@ int main(int argc, char** argv) {
       run(s, {2.5, 3.0}, "short waves, finer");
     }
   }
+  if (study == "finer-outer") {  // the finest hull of "finer": outer resolution, zone width and margin
+    Setting s = base;
+    s.hull_length = 96;
+    s.hull_girth = 28;
+    s.grid.panels_per_length = 60.0;
+    Setting t = s;
+    t.grid.panels_per_wavelength = 20.0;
+    run(t, {3.0}, "short waves, finest hull, outer spacing");
+    t = s;
+    t.condition.beach_width = 2.0;
+    run(t, {3.0}, "short waves, finest hull, beach width");
+    t = s;
+    t.grid.margin = 1.0;
+    run(t, {3.0}, "short waves, finest hull, margin");
+  }
+  if (study == "finest") {  // every Ka on the finest hull with the wider zone and margin of "finer-outer"
+    Setting s = base;
+    s.hull_length = 96;
+    s.hull_girth = 28;
+    s.grid.panels_per_length = 60.0;
+    s.condition.beach_width = 2.0;
+    s.grid.margin = 1.0;
+    run(s, kas, "finest hull, beach 2 wavelengths, margin 1");
+  }
   if (study == "matched") {  // the grid's first line on the hull's waterline polygon (no gaps)
     for (const int n : {20, 30}) {
       Setting s = base;

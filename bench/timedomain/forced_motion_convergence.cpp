@@ -11,12 +11,10 @@
 //      [hull panels along the length] [hull panels around the girth] (default 50 10)
 
 #include "../frequency/arguments.hpp"
+#include "../journee_iii.hpp"
 #include "seakeep/baseflow/double_body_flow.hpp"
 #include "seakeep/baseflow/m_terms.hpp"
 #include "seakeep/frequency/rankine_solver.hpp"
-#include "seakeep/hull/wigley.hpp"
-#include "seakeep/hydrostatics/hydrostatics.hpp"
-#include "seakeep/mesh/hull_meshing.hpp"
 #include "seakeep/timedomain/harmonic_analysis.hpp"
 #include "seakeep/timedomain/time_domain_solver.hpp"
 
@@ -43,14 +41,11 @@ int main(int argc, char** argv) {
   const int hull_length = argc > 10 ? std::stoi(argv[10]) : 50;
   const int hull_girth = argc > 11 ? std::stoi(argv[11]) : 10;
   const Environment env;
-  const mesh::PanelMesh hull = mesh::mesh_half_breadth_hull(hull::WigleyHull(*hull::wigley_form("journee-III")),
-                                                            {.panels_length = hull_length, .panels_girth = hull_girth});
-  const auto hs = hydrostatics::compute_hydrostatics(hull);
-  const auto wl = freesurface::waterline_of(hull);
-  const double length = wl.x.back() - wl.x.front();
-  const double speed = 0.3 * std::sqrt(env.g * length);
-  const double rv = env.rho * hs.volume;
-  const double tn = std::sqrt(length / env.g);
+  const bench::JourneeIII ship = bench::journee_iii(0.3, hull_length, hull_girth, env);
+  const mesh::PanelMesh& hull = ship.hull;
+  const freesurface::Waterline& wl = ship.waterline;
+  const double length = ship.length, speed = ship.speed, rv = ship.rho_volume;
+  const double tn = ship.time_scale;
   std::printf("Journee III, Fr 0.3, U = %.4f m/s, hull %zu panels (half), %s\n", speed, hull.n_panels(),
               double_body ? "double body" : "Neumann-Kelvin");
   const std::optional<baseflow::DoubleBodyFlow> flow =

@@ -17,12 +17,10 @@
 //      [hull panels along the length, 30] [hull panels around the girth, 6]
 
 #include "../frequency/arguments.hpp"
+#include "../journee_iii.hpp"
 #include "seakeep/freesurface/free_surface_grid.hpp"
 #include "seakeep/frequency/beach_grid.hpp"
 #include "seakeep/frequency/rankine_solver.hpp"
-#include "seakeep/hull/wigley.hpp"
-#include "seakeep/hydrostatics/hydrostatics.hpp"
-#include "seakeep/mesh/hull_meshing.hpp"
 #include "seakeep/timedomain/harmonic_analysis.hpp"
 #include "seakeep/timedomain/time_domain_solver.hpp"
 
@@ -55,14 +53,11 @@ int main(int argc, char** argv) {
   const int hull_length = argc > 12 ? std::stoi(argv[12]) : 30;
   const int hull_girth = argc > 13 ? std::stoi(argv[13]) : 6;
   const Environment env;
-  const mesh::PanelMesh hull = mesh::mesh_half_breadth_hull(hull::WigleyHull(*hull::wigley_form("journee-III")),
-                                                            {.panels_length = hull_length, .panels_girth = hull_girth});
-  const auto hs = hydrostatics::compute_hydrostatics(hull);
-  const auto wl = freesurface::waterline_of(hull);
-  const double length = wl.x.back() - wl.x.front();
-  const double speed = froude * std::sqrt(env.g * length);
-  const double rv = env.rho * hs.volume;
-  const double tn = std::sqrt(length / env.g);
+  const bench::JourneeIII ship = bench::journee_iii(froude, hull_length, hull_girth, env);
+  const mesh::PanelMesh& hull = ship.hull;
+  const freesurface::Waterline& wl = ship.waterline;
+  const double length = ship.length, speed = ship.speed, rv = ship.rho_volume;
+  const double tn = ship.time_scale;
   const frequency::RadiationCondition beach{frequency::RadiationConditionKind::beach, 1.0, 1.0};
   std::printf("Journee III, Fr %.2f, U = %.4f m/s, hull %zu panels (half), Neumann-Kelvin\n", froude, speed,
               hull.n_panels());
