@@ -159,6 +159,21 @@ int main(int argc, char** argv) {
     s.grid.margin = 1.0;
     run(s, kas, "finest hull, beach 2 wavelengths, margin 1");
   }
+  if (study == "finest-zone") {  // is "finest" converged in the zone? A wider zone, a wider margin, 20 per wavelength
+    Setting s = base;
+    s.hull_length = 96;
+    s.hull_girth = 28;
+    s.grid.panels_per_length = 60.0;
+    s.condition.beach_width = 3.0;
+    s.grid.margin = 1.0;
+    run(s, {2.5, 3.0}, "finest hull, beach 3 wavelengths, margin 1");
+    s.condition.beach_width = 2.0;
+    s.grid.margin = 1.5;
+    run(s, {2.5, 3.0}, "finest hull, beach 2 wavelengths, margin 1.5");
+    s.grid.margin = 1.0;
+    s.grid.panels_per_wavelength = 20.0;
+    run(s, {2.5, 3.0}, "finest hull, beach 2 wavelengths, margin 1, 20 per wavelength");
+  }
   if (study == "matched") {  // the grid's first line on the hull's waterline polygon (no gaps)
     for (const int n : {20, 30}) {
       Setting s = base;

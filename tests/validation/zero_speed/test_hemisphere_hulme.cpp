@@ -31,24 +31,39 @@ constexpr double a = 1.0;  // radius [m] (zero_speed_identities.hpp's hemisphere
 // and the surge values move with the free-surface spacing at the waterline (docs/validation.md).
 constexpr double tolerance = 0.03;
 
+// a33, b33, a11, b11 of one case against Hulme within the tolerance.
+void expect_hulme(const Case& c, double ka) {
+  const double omega = c.omega;
+  const double mass = 2.0 / 3.0 * std::numbers::pi * c.env.rho * std::pow(a, 3);
+  const auto r = c.solver.radiation(omega);
+  const auto heave = analytic::hemisphere_heave(ka);
+  const auto surge = analytic::hemisphere_surge(ka);
+  const double a33 = r.added_mass(2, 2) / mass, b33 = r.damping(2, 2) / (mass * omega);
+  const double a11 = r.added_mass(0, 0) / mass, b11 = r.damping(0, 0) / (mass * omega);
+  std::printf("Ka %.1f (%zu free-surface panels): a33 %.4f (Hulme %.4f)  b33 %.4f (%.4f)  a11 %.4f (%.4f)  b11 %.4f (%.4f)\n",
+              ka, c.grid.n_panels(), a33, heave.added_mass, b33, heave.damping, a11, surge.added_mass, b11,
+              surge.damping);
+  EXPECT_NEAR(a33 / heave.added_mass, 1.0, tolerance) << "Ka " << ka;
+  EXPECT_NEAR(b33 / heave.damping, 1.0, tolerance) << "Ka " << ka;
+  EXPECT_NEAR(a11 / surge.added_mass, 1.0, tolerance) << "Ka " << ka;
+  EXPECT_NEAR(b11 / surge.damping, 1.0, tolerance) << "Ka " << ka;
+}
+
 TEST(FloatingHemisphere, HeaveAndSurgeAgainstHulmeWithTheBeach) {
-  for (const double ka : {1.0, 2.0}) {
-    const Case c = make_case(Body::hemisphere, {32, 12}, hemisphere_omega(ka, Environment{}.g), {.growth = 1.2});
-    const double omega = c.omega;
-    const double mass = 2.0 / 3.0 * std::numbers::pi * c.env.rho * std::pow(a, 3);
-    const auto r = c.solver.radiation(omega);
-    const auto heave = analytic::hemisphere_heave(ka);
-    const auto surge = analytic::hemisphere_surge(ka);
-    const double a33 = r.added_mass(2, 2) / mass, b33 = r.damping(2, 2) / (mass * omega);
-    const double a11 = r.added_mass(0, 0) / mass, b11 = r.damping(0, 0) / (mass * omega);
-    std::printf("Ka %.1f (%zu free-surface panels): a33 %.4f (Hulme %.4f)  b33 %.4f (%.4f)  a11 %.4f (%.4f)  b11 %.4f (%.4f)\n",
-                ka, c.grid.n_panels(), a33, heave.added_mass, b33, heave.damping, a11, surge.added_mass, b11,
-                surge.damping);
-    EXPECT_NEAR(a33 / heave.added_mass, 1.0, tolerance) << "Ka " << ka;
-    EXPECT_NEAR(b33 / heave.damping, 1.0, tolerance) << "Ka " << ka;
-    EXPECT_NEAR(a11 / surge.added_mass, 1.0, tolerance) << "Ka " << ka;
-    EXPECT_NEAR(b11 / surge.damping, 1.0, tolerance) << "Ka " << ka;
-  }
+  for (const double ka : {1.0, 2.0})
+    expect_hulme(make_case(Body::hemisphere, {32, 12}, hemisphere_omega(ka, Environment{}.g), {.growth = 1.2}), ka);
+}
+
+// The short-wave end, Ka = 3, where the heave damping is a tenth of its peak: on the 32 x 12 hull
+// b33 is 6.5 % high, and it needs the finest hull of the study (96 x 28, 60 free-surface panels
+// per diameter at the hull) with a zone of 2 wavelengths and an undamped margin of 1 (measured
+// +1.95 %; +3.06 % with the default zone of 1 and margin of 0.5; docs/validation.md).
+TEST(FloatingHemisphere, ShortWaveEndOnTheFinestHull) {
+  constexpr double ka = 3.0;
+  expect_hulme(make_case(Body::hemisphere, {96, 28}, hemisphere_omega(ka, Environment{}.g),
+                         {.panels_per_length = 60.0, .margin = 1.0},
+                         {RadiationConditionKind::beach, 2.0, 1.0}),
+               ka);
 }
 
 }  // namespace
