@@ -29,7 +29,8 @@ BeachGridSettings grid_settings(double panels_per_length) {
 }
 
 // The free-surface spacing at the hull controls every defect below: doubling the hull panels
-// (80 x 16) changes none of them by more than 0.2 points, 20 -> 40 panels per L halves them
+// (80 x 16) changes none of them by more than 0.2 points at 40 per L (it does at 120-160 per L,
+// the last test), 20 -> 40 panels per L halves them
 // (bench/frequency/zero_speed_identities_convergence; SOURCE.md has the table).
 const Case& fine_case() {
   static const Case c = make_case(Body::wigley, {40, 8}, wigley_omega(2.5, env.g), grid_settings(40.0));
@@ -127,17 +128,19 @@ TEST(ZeroSpeedIdentities, WigleyIIIAtOmegaPrime2p5) {
   }
 }
 
-// Known defects at the tolerances (SOURCE.md): surge damping from the flux 8.2 % low
-// (15 % at 20 per L; b11 is 2 % of b33 on this slender hull), the roll exciting moment by
-// Haskind 5.2 % off (7.4 % at 20 per L; |X4| is 9 % of |X2| T). Both shrink with the spacing at
-// the hull, but a grid that meets them is too slow for this program. Run with
-// --gtest_also_run_disabled_tests.
-TEST(KnownDefects, DISABLED_WigleyIIISurgeFluxAndRollHaskind) {
-  const Evaluation& e = fine();
-  print_energy("Wigley III omega' 2.5", e, 0);
+// The surge damping from the flux and the roll exciting moment by Haskind need a finer grid at the
+// hull than the cases above, and a finer hull with it (SOURCE.md): surge flux -8.2 % and roll
+// Haskind 5.2 % at 40 x 8 / 40 per L, -2.70 % and 2.92 % at 40 x 8 / 160 per L, -2.87 % and
+// 1.66 % at 80 x 16 / 160 per L (17 100 free-surface panels, the compressed path, 80 s). b11 is
+// 2 % of b33 on this slender hull, and |X4| 9 % of |X2| T. The 2 % for Haskind; 3 % for
+// the flux, as check_energy.
+TEST(ZeroSpeedIdentities, WigleyIIISurgeFluxAndRollHaskindOnTheFinestGrid) {
+  const Case c = make_case(Body::wigley, {80, 16}, wigley_omega(2.5, env.g), grid_settings(160.0));
+  const Evaluation e = evaluate(c, headings);
+  print_energy("Wigley III omega' 2.5, 80 x 16, 160 per L", e, 0);
   EXPECT_LT(std::abs(e.flux_damping[0] / e.result.radiation.damping(0, 0) - 1), 0.03);
   constexpr std::array<int, 1> roll{3};
-  const auto err = print_haskind("Wigley III omega' 2.5", e.haskind[1], roll);
+  const auto err = print_haskind("Wigley III omega' 2.5, 80 x 16, 160 per L", e.haskind[1], roll);
   EXPECT_LT(err[3], 0.02);
 }
 
