@@ -36,6 +36,14 @@ struct Setting {
   frequency::RadiationCondition condition{frequency::RadiationConditionKind::beach, 1.0, 1.0};
 };
 
+// The finest hull of the "finer" study: 96 x 28 panels, 60 free-surface panels per diameter at the hull.
+Setting finest_hull(Setting s) {
+  s.hull_length = 96;
+  s.hull_girth = 28;
+  s.grid.panels_per_length = 60.0;
+  return s;
+}
+
 void run(const Setting& s, const std::vector<double>& kas, const char* label) {
   const Environment env;
   const hull::Sphere body(a, Eigen::Vector3d::Zero(), hull::RevolutionPart::below_waterline);
@@ -136,10 +144,7 @@ int main(int argc, char** argv) {
     }
   }
   if (study == "finer-outer") {  // the finest hull of "finer": outer resolution, zone width and margin
-    Setting s = base;
-    s.hull_length = 96;
-    s.hull_girth = 28;
-    s.grid.panels_per_length = 60.0;
+    Setting s = finest_hull(base);
     Setting t = s;
     t.grid.panels_per_wavelength = 20.0;
     run(t, {3.0}, "short waves, finest hull, outer spacing");
@@ -151,19 +156,13 @@ int main(int argc, char** argv) {
     run(t, {3.0}, "short waves, finest hull, margin");
   }
   if (study == "finest") {  // every Ka on the finest hull with the wider zone and margin of "finer-outer"
-    Setting s = base;
-    s.hull_length = 96;
-    s.hull_girth = 28;
-    s.grid.panels_per_length = 60.0;
+    Setting s = finest_hull(base);
     s.condition.beach_width = 2.0;
     s.grid.margin = 1.0;
     run(s, kas, "finest hull, beach 2 wavelengths, margin 1");
   }
   if (study == "finest-zone") {  // is "finest" converged in the zone? A wider zone, a wider margin, 20 per wavelength
-    Setting s = base;
-    s.hull_length = 96;
-    s.hull_girth = 28;
-    s.grid.panels_per_length = 60.0;
+    Setting s = finest_hull(base);
     s.condition.beach_width = 3.0;
     s.grid.margin = 1.0;
     run(s, {2.5, 3.0}, "finest hull, beach 3 wavelengths, margin 1");
