@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
   if (argc > 8) solver_options.gmres_tolerance = std::stod(argv[8]);
   const Environment env;
   const bench::JourneeIII ship = bench::journee_iii(0.3, hull_length, hull_girth, env);
-  const double tn = ship.time_scale;
+  const double tn = ship.time_scale, rv = ship.rho_volume, s55 = rv * ship.length * ship.length;
   std::printf("Journee III, Fr 0.3, U = %.4f m/s, hull %zu panels (half), Neumann-Kelvin, shifted collocation, "
               "grid %g L ahead, %g L behind, %g L aside; linear solver %s (ACA %g, GMRES %g)\n",
               ship.speed, ship.hull.n_panels(), extent[0], extent[1], extent[2], kind.c_str(), solver_options.compression_tolerance,
@@ -58,7 +58,6 @@ int main(int argc, char** argv) {
       const double solve = std::chrono::duration<double>(Clock::now() - t1).count();
       const auto& a = r.radiation.added_mass;
       const auto& b = r.radiation.damping;
-      const double rv = ship.rho_volume, s55 = rv * ship.length * ship.length;
       std::printf("ppl %g N %zu (fs %zu) w' %.3f: a33 %.4f b33 %.4f a55 %.5f b55 %.5f | build %.1f s, solve %.1f s, "
                   "iterations %d/%d\n",
                   ppl, fd.n_unknowns(), fd.n_free_surface(), w_nd, a(2, 2) / rv, b(2, 2) / rv * tn, a(4, 4) / s55,

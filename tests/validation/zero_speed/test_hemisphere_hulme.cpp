@@ -8,7 +8,8 @@
 /// The full range omega^2 a / g = 0.1-3 and the convergence study over the hull mesh, the grid
 /// spacing, the undamped margin and the beach width and strength are in docs/validation.md
 /// ("Zero speed"; bench/frequency/hemisphere_zero_speed_convergence.cpp); here two frequencies
-/// near the damping peak of each mode keep the test to seconds.
+/// near the damping peak of each mode on a cheap mesh (seconds), and the short-wave end Ka = 3 on
+/// the finest setting of the study (42 s).
 
 #include "zero_speed_identities.hpp"
 

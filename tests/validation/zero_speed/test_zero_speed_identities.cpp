@@ -5,7 +5,8 @@
 /// radiation condition (issue 8; SOURCE.md): Haskind-Newman, A = A^T and B = B^T, and the damping
 /// from the radiated energy flux. One frequency, omega sqrt(L/g) = 2.5 (lambda = L), 40 x 8 hull
 /// panels, 40 free-surface panels per L at the hull (beach_grid_options otherwise at its
-/// defaults); the symmetry study adds a coarse grid of 20 per L. The second frequency and the
+/// defaults); the symmetry study adds a coarse grid of 20 per L, and the surge flux and roll Haskind
+/// test a fine one (80 x 16 hull panels, 160 per L). The second frequency and the
 /// hemisphere have their own programs (test_zero_speed_wigley_long_waves.cpp,
 /// test_zero_speed_hemisphere.cpp).
 
