@@ -15,6 +15,7 @@
 //      [dt factor,...] [td beach width L (0: as FD)] [td beach strength (0: as FD)] [growth]
 //      [uniform_lengths] [differences|panel: the time domain's phi_x, eta_x] [Froude number, 0.2]
 //      [hull panels along the length, 30] [hull panels around the girth, 6]
+//      [sheet|differences|both: the frequency domain's phi_x, phi_xx (both: the TD against differences)]
 
 #include "../frequency/arguments.hpp"
 #include "../journee_iii.hpp"
@@ -52,19 +53,25 @@ int main(int argc, char** argv) {
   const double froude = argc > 11 ? std::stod(argv[11]) : 0.2;
   const int hull_length = argc > 12 ? std::stoi(argv[12]) : 30;
   const int hull_girth = argc > 13 ? std::stoi(argv[13]) : 6;
+  const std::string fd_derivative = argc > 14 ? argv[14] : "sheet";
   const Environment env;
   const bench::JourneeIII ship = bench::journee_iii(froude, hull_length, hull_girth, env);
   const mesh::PanelMesh& hull = ship.hull;
   const freesurface::Waterline& wl = ship.waterline;
   const double length = ship.length, speed = ship.speed, rv = ship.rho_volume;
   const double tn = ship.time_scale;
-  const frequency::RadiationCondition beach{frequency::RadiationConditionKind::beach, 1.0, 1.0};
+  frequency::RadiationCondition beach{frequency::RadiationConditionKind::beach, 1.0, 1.0};
+  if (fd_derivative != "sheet") beach.derivative = frequency::SurfaceDerivative::differences;
+  frequency::RadiationCondition sheet_beach = beach;
+  sheet_beach.derivative = frequency::SurfaceDerivative::sheet;
   std::printf("Journee III, Fr %.2f, U = %.4f m/s, hull %zu panels (half), Neumann-Kelvin\n", froude, speed,
               hull.n_panels());
   std::printf("nondimensional: a33/(rho V), b33/(rho V sqrt(g/L)), a55/(rho V L^2), b55/(rho V L^2 sqrt(g/L))\n");
-  std::printf("grids: beach_grid_options, growth %.2f after %.2f L; %d periods, coefficients over %d periods; TD x-derivatives: %s\n",
+  std::printf("grids: beach_grid_options, growth %.2f after %.2f L; %d periods, coefficients over %d periods; TD x-derivatives: %s; "
+              "FD x-derivatives: %s\n",
               growth, uniform, periods, window,
-              derivatives == timedomain::SurfaceDerivatives::panel ? "panel (sheet)" : "finite differences");
+              derivatives == timedomain::SurfaceDerivatives::panel ? "panel (sheet)" : "finite differences",
+              fd_derivative.c_str());
   for (const double w_nd : omegas_nd) {
     const double omega = w_nd / tn;
     const double period = 2.0 * std::numbers::pi / omega;
@@ -87,6 +94,14 @@ int main(int argc, char** argv) {
                   w_nd, w_nd * froude, ppl, go.upstream, go.downstream, go.side, 1.0 / go.panels_per_length,
                   go.max_spacing, grid.n_streamwise(), grid.n_lines(), grid.n_panels(), fd.n_unknowns(), fd_seconds,
                   td_beach.width, td_beach.strength);
+      if (fd_derivative == "both") {
+        const frequency::RankineSolver fs(hull, grid, speed, env, Eigen::Vector3d::Zero(),
+                                          frequency::ForceForm::pressure, sheet_beach);
+        const auto rs = fs.radiation(omega);
+        std::printf("  FD (sheet) a33 %.4f b33 %.4f a55 %.5f b55 %.5f\n", rs.added_mass(2, 2) / rv,
+                    rs.damping(2, 2) / rv * tn, rs.added_mass(4, 4) / (rv * length * length),
+                    rs.damping(4, 4) / (rv * length * length) * tn);
+      }
       std::printf("  FD a33 %.4f b33 %.4f a55 %.5f b55 %.5f\n", r[0], r[1], r[2], r[3]);
       std::fflush(stdout);
       t0 = std::chrono::steady_clock::now();

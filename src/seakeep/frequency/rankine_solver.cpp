@@ -3,11 +3,14 @@
 
 #include "seakeep/frequency/rankine_solver.hpp"
 
+#include "seakeep/frequency/difference_blocks.hpp"
+
 #include "seakeep/baseflow/double_body_flow.hpp"
 #include "seakeep/baseflow/m_terms.hpp"
 #include "seakeep/core/dense_lu.hpp"
 #include "seakeep/core/error.hpp"
 #include "seakeep/frequency/compressed_influence.hpp"
+#include "seakeep/frequency/difference_blocks.hpp"
 #include "seakeep/influence/influence_blocks.hpp"
 #include "seakeep/linalg/gmres.hpp"
 #include "seakeep/linalg/preconditioners.hpp"
@@ -205,6 +208,10 @@ RankineSolver::RankineSolver(const mesh::PanelMesh& hull, const freesurface::Fre
                         << radiation_condition_.beach_width << ", " << radiation_condition_.beach_strength << " and "
                         << radiation_condition_.wavelength_cap);
     beach_ = freesurface::beach_geometry(grid);
+  } else {
+    SEAKEEP_REQUIRE(radiation_condition_.derivative == SurfaceDerivative::sheet,
+                    "finite-difference free-surface derivatives need the beach radiation condition (centroid "
+                    "collocation); the shifted collocation takes the sheet's");
   }
   const auto t0 = Clock::now();
   build(hull, grid, reference_point);
@@ -256,6 +263,14 @@ void RankineSolver::build(const mesh::PanelMesh& hull, const freesurface::FreeSu
   const bool compress = linear_options_.kind == LinearSolverKind::compressed ||
                         (linear_options_.kind == LinearSolverKind::automatic &&
                          n_hull_ + n_fs_ > linear_options_.automatic_limit);
+  const bool differences = streaming && radiation_condition_.derivative == SurfaceDerivative::differences;
+  if (differences) {
+    bool uniform = !lateral_flow_;
+    for (const auto& f : flow_.surface) uniform = uniform && f.dx_w2 == 0.0 && f.phi_zz == 0.0;
+    SEAKEEP_REQUIRE(uniform && !compress,
+                    "finite-difference free-surface derivatives are implemented for the Neumann-Kelvin base flow "
+                    "on the dense path only (" << n_hull_ + n_fs_ << " unknowns; case key solver.linear = \"dense\")");
+  }
   if (compress) {
     build_compressed(hull, grid, streaming || lateral_flow_);
     return;
@@ -292,6 +307,16 @@ void RankineSolver::build(const mesh::PanelMesh& hull, const freesurface::FreeSu
       p.fs_k2xy = columns(fb.k2[xy], ff.k2[xy]);
       p.fs_k2yy = columns(fb.k2[yy], ff.k2[yy]);
     }
+    if (differences) {
+      const auto nf = static_cast<Eigen::Index>(n_fs_);
+      DifferenceBlocks d = difference_blocks(grid, p.sign, p.hull_kn, p.fs_k0.topRows(nf),
+                                             columns(fb.k1[1], ff.k1[1]).topRows(nf));
+      p.fs_k1x.topRows(nf) = d.first;
+      p.fs_k2xx.topRows(nf) = d.second;
+      p.side_rows = std::move(d.side_rows);
+      p.side_correction = std::move(d.side_correction);
+      inflow_row_ = std::move(d.inflow);
+    }
   }
 }
 
@@ -307,6 +332,10 @@ Eigen::Matrix<Complex, Eigen::Dynamic, 7> RankineSolver::surface_coefficients(Su
       case SurfaceCondition::rigid_lid: coefficient(r, z) = 1.0; break;
       case SurfaceCondition::infinite_frequency: coefficient(r, zero) = 1.0; break;
       case SurfaceCondition::linearized: {
+        if (!inflow_row_.empty() && inflow_row_[static_cast<std::size_t>(r)] != 0) {
+          coefficient(r, zero) = 1.0;  // the inflow edge held at rest (difference_blocks.hpp)
+          break;
+        }
         // The beach replaces i omega by i omega + nu (beach.hpp); nu = 0 outside it.
         const Complex s = nu.size() == 0 ? i_omega : i_omega + nu(r);
         coefficient(r, z) = env_.g;
@@ -349,6 +378,13 @@ RankineSolver::MatrixXc RankineSolver::system(const Parity& p, SurfaceCondition 
       const Complex* c = coefficient.col(b).data();
       for (Eigen::Index r = 0; r < nf; ++r) column[nb + r] += c[r] * k[row_point_[static_cast<std::size_t>(r)]];
     }
+  }
+  if (condition == SurfaceCondition::linearized && !p.side_rows.empty()) {
+    // The differences' term beside the hull: i omega U (X - E K0) (difference_blocks.hpp).
+    const Complex factor(0.0, omega * flow_.speed);
+    for (std::size_t q = 0; q < p.side_rows.size(); ++q)
+      a.row(nb + static_cast<Eigen::Index>(p.side_rows[q])) +=
+          factor * p.side_correction.row(static_cast<Eigen::Index>(q)).cast<Complex>();
   }
   return a;
 }
@@ -476,8 +512,9 @@ std::array<RankineSolver::MatrixXc, 2> RankineSolver::wave_forcing(double omega,
       const std::size_t pt = row_point_[static_cast<std::size_t>(r)];
       const Vec3& x = surface_points_[pt];
       const auto& f = flow_.surface[pt];
-      fs_port(r, w) = field.surface_operator(x, f, omega);
-      fs_star(r, w) = field.surface_operator(mirrored(x), mirrored(f), omega);
+      const bool at_rest = !inflow_row_.empty() && inflow_row_[static_cast<std::size_t>(r)] != 0;
+      fs_port(r, w) = at_rest ? Complex(0.0) : field.surface_operator(x, f, omega);
+      fs_star(r, w) = at_rest ? Complex(0.0) : field.surface_operator(mirrored(x), mirrored(f), omega);
     }
   }
   std::array<MatrixXc, 2> out;

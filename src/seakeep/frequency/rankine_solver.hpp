@@ -80,6 +80,17 @@ enum class RadiationConditionKind {
   beach,
 };
 
+/// How the beach rows take the x-derivatives phi_x and phi_xx at forward speed.
+enum class SurfaceDerivative {
+  /// The in-plane derivatives of the source sheet, K1x and K2xx at the centroids (first-order
+  /// accurate: -9 % at k h = 0.4).
+  sheet,
+  /// Fourth-order differences of the centroid values along the grid lines, as the time-domain
+  /// solver (frequency/difference_blocks.hpp): the rows are the time domain's semi-discrete
+  /// conditions at e^{i omega t}. Neumann-Kelvin and the dense path only.
+  differences,
+};
+
 /// The radiation condition and, for the beach, its zone: width in the longest generated
 /// wavelength (2 pi g / omega^2 at U = 0, the long downstream wave 2 pi / k1 at U > 0) and peak
 /// nu_max = strength omega. A wave crossing the quadratic zone of width W = lambda once is damped
@@ -94,6 +105,7 @@ struct RadiationCondition {
   /// damped less (docs/theory/zero-speed.md). At zero speed the ring wave carries all the
   /// damping: no cap.
   double wavelength_cap = 4.0;
+  SurfaceDerivative derivative = SurfaceDerivative::sheet;  ///< beach only, at U > 0
 };
 
 /// How the solver solves its linear systems (docs/theory/fast-solvers.md).
@@ -354,6 +366,10 @@ class RankineSolver {
     // At surface_points (n_fs + n_lines rows): K0, K1x, K1y, K1z, K2xx, K2xy, K2yy; the
     // y-derivative blocks stay empty for Neumann-Kelvin, where v = 0.
     Eigen::MatrixXd fs_k0, fs_k1x, fs_k1y, fs_k1z, fs_k2xx, fs_k2xy, fs_k2yy;
+    // SurfaceDerivative::differences: K1x and K2xx hold the differences' X and E X, and these
+    // rows the extra term i omega U (X - E K0) beside the hull (difference_blocks.hpp).
+    std::vector<std::size_t> side_rows;
+    Eigen::MatrixXd side_correction;
   };
   void build(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid, const Vec3& reference_point);
   void build_compressed(const mesh::PanelMesh& hull, const freesurface::FreeSurfaceGrid& grid, bool gradient);
@@ -361,6 +377,8 @@ class RankineSolver {
   // row (nf x 7); nu: the beach damping of each row (empty: none).
   [[nodiscard]] Eigen::Matrix<Complex, Eigen::Dynamic, 7> surface_coefficients(SurfaceCondition condition, double omega,
                                                                               const Eigen::VectorXd& nu) const;
+  // SurfaceDerivative::differences: 1 on the inflow rows, held at phi = 0 (empty otherwise).
+  std::vector<char> inflow_row_;
   [[nodiscard]] MatrixXc system(const Parity& p, SurfaceCondition condition, double omega,
                                 const Eigen::VectorXd& nu = {}) const;
   // Solves the parity's system for the columns of rhs: dense LU or compressed GMRES.

@@ -322,6 +322,7 @@ Case parse_case(std::string_view text, const std::string& name, const std::files
   fs.radiation_condition = r.string("free_surface", "radiation_condition").value_or(fs.radiation_condition);
   fs.beach_width = r.number_or("free_surface", "beach_width", fs.beach_width);
   fs.beach_strength = r.number_or("free_surface", "beach_strength", fs.beach_strength);
+  fs.beach_derivatives = r.string("free_surface", "beach_derivatives").value_or(fs.beach_derivatives);
   fs.growth = r.number_or("free_surface", "growth", fs.growth);
   if (fs.growth < 1.0 || fs.growth > 2.0)
     r.fail(r.where("free_surface", "growth"),

@@ -49,6 +49,7 @@ struct FreeSurfaceInput {
   std::string radiation_condition = "auto";  ///< auto, shifted-collocation, beach
   double beach_width = 1.0;                  ///< [longest generated wavelengths]
   double beach_strength = 1.0;               ///< nu_max / omega [-]
+  std::string beach_derivatives = "sheet";   ///< sheet, differences (frequency::SurfaceDerivative)
   double growth = 1.1;                       ///< outer panel growth of the beach grids [-]
   std::vector<double> wave_pattern_omega_nd;  ///< [-]
   /// Which of upstream, downstream, side the case gave: the time domain widens the others.

@@ -70,6 +70,10 @@ const std::vector<KeySpec>& keys() {
       {"free_surface", "beach_width", K::number, B::positive, "1.0",
        "beach zone width [longest generated wavelengths] (radiation_condition = beach)"},
       {"free_surface", "beach_strength", K::number, B::positive, "1.0", "beach peak damping nu_max / omega [-]"},
+      {"free_surface", "beach_derivatives", K::string, B::any, "\"sheet\"",
+       "x-derivatives of the beach rows at forward speed: sheet (the source sheet's K1x, K2xx; first-order) or "
+       "differences (the time domain's fourth-order differences; Neumann-Kelvin, dense solver only)",
+       {"sheet", "differences"}},
       {"free_surface", "growth", K::number, B::at_least_one, "1.1",
        "ratio of successive outer panel sides of the beach grids [-], 1 to 2"},
       {"free_surface", "wave_pattern_omega_nd", K::number_list, B::positive, "",

@@ -90,7 +90,8 @@ struct SpeedCondition {
 // frequencies, so that a sweep across tau = 1/4 is solved by one method and its curves join.
 SpeedCondition speed_condition(const Case& c, const CaseFrequencies& f, double length, double speed) {
   const FreeSurfaceInput& fs = c.free_surface;
-  const frequency::RadiationCondition beach{frequency::RadiationConditionKind::beach, fs.beach_width, fs.beach_strength};
+  frequency::RadiationCondition beach{frequency::RadiationConditionKind::beach, fs.beach_width, fs.beach_strength};
+  if (fs.beach_derivatives == "differences") beach.derivative = frequency::SurfaceDerivative::differences;
   const frequency::RadiationCondition shifted{};
   if (fs.radiation_condition == "beach") return {beach, "free_surface.radiation_condition = \"beach\""};
   if (fs.radiation_condition == "shifted-collocation")
@@ -436,6 +437,9 @@ toml::table speed_report(const RestoringAtSpeed& sp, const SpeedSolution& s,
   if (s.condition.beach()) {
     condition.insert("beach_width_wavelengths", s.condition.condition.beach_width);
     condition.insert("beach_strength", s.condition.condition.beach_strength);
+    condition.insert("beach_derivatives", s.condition.condition.derivative == frequency::SurfaceDerivative::differences
+                                              ? "differences"
+                                              : "sheet");
   }
   return toml::table{{"froude", sp.froude},
                      {"speed", sp.speed},

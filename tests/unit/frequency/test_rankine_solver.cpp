@@ -108,6 +108,37 @@ TEST(RankineSolver, BeachSolvesZeroSpeedAndLowTau) {
   EXPECT_GT(d.damping(2, 2), 0.0);
 }
 
+TEST(RankineSolver, BeachDifferencesOnlyWhereTheyApply) {
+  // SurfaceDerivative::differences replaces the sheet's x-derivatives of the beach rows at forward
+  // speed (difference_blocks.hpp; tests/validation/time_domain checks it against the time domain).
+  // At zero speed the rows have no x-derivative: both forms are the same system. The shifted
+  // collocation and the compressed path refuse it.
+  const HullCase s = small_wigley();
+  const double omega = 3.0 * std::sqrt(g / s.length);
+  RadiationCondition differences = beach;
+  differences.derivative = SurfaceDerivative::differences;
+  const auto sheet_still =
+      RankineSolver(s.hull, beach_grid(s.hull), 0.0, Environment{}, Vec3::Zero(), ForceForm::pressure, beach).radiation(omega);
+  const auto differences_still =
+      RankineSolver(s.hull, beach_grid(s.hull), 0.0, Environment{}, Vec3::Zero(), ForceForm::pressure, differences)
+          .radiation(omega);
+  EXPECT_EQ(sheet_still.added_mass, differences_still.added_mass);
+  EXPECT_EQ(sheet_still.damping, differences_still.damping);
+
+  const double speed = 0.05 * std::sqrt(g * s.length);  // tau = 0.15
+  const auto slow = RankineSolver(s.hull, beach_grid(s.hull), speed, Environment{}, Vec3::Zero(), ForceForm::pressure,
+                                  differences)
+                        .radiation(omega);
+  ASSERT_TRUE(slow.added_mass.allFinite() && slow.damping.allFinite());
+  EXPECT_GT(slow.damping(2, 2), 0.0);
+  EXPECT_THROW(RankineSolver(s.hull, coarse_grid(s.hull), 0.3 * std::sqrt(g * s.length), Environment{}, Vec3::Zero(),
+                             ForceForm::pressure, RadiationCondition{.derivative = SurfaceDerivative::differences}),
+               InputError);
+  EXPECT_THROW(RankineSolver(s.hull, beach_grid(s.hull), speed, Environment{}, Vec3::Zero(), ForceForm::pressure,
+                             differences, HullCollocation::centroid, {.kind = LinearSolverKind::compressed}),
+               InputError);
+}
+
 TEST(RankineSolver, FieldAtTheHullSatisfiesTheBodyCondition) {
   // d phi_j / dn = i omega n_j at the hull centroids (the hull rows, §5.2, at U = 0 where m_j = 0),
   // and the scattered wave cancels the incident normal velocity there: d phi7/dn = -d phi0/dn.

@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: The seakeep authors
+
+#include "seakeep/frequency/difference_blocks.hpp"
+
+#include "seakeep/core/dense_lu.hpp"
+#include "seakeep/core/error.hpp"
+#include "seakeep/freesurface/surface_differences.hpp"
+
+namespace seakeep::frequency {
+
+DifferenceBlocks difference_blocks(const freesurface::FreeSurfaceGrid& grid, double parity_sign,
+                                   const Eigen::MatrixXd& hull_kn, const Eigen::MatrixXd& fs_k0,
+                                   const Eigen::MatrixXd& fs_k1y) {
+  const auto nb = hull_kn.rows();
+  const auto nf = fs_k0.rows();
+  const Eigen::Index n = nb + nf;
+  SEAKEEP_REQUIRE(nf == static_cast<Eigen::Index>(grid.mesh().n_panels()) && hull_kn.cols() == n &&
+                      fs_k0.cols() == n && fs_k1y.rows() == nf && fs_k1y.cols() == n,
+                  "difference blocks: inconsistent sizes (hull " << nb << " rows, free surface " << nf << " rows, "
+                                                                  << grid.mesh().n_panels() << " grid panels)");
+  std::vector<freesurface::LineSlope> side;
+  const Eigen::SparseMatrix<double> d = freesurface::x_derivative(grid, parity_sign, &side);
+  const auto n_side = static_cast<Eigen::Index>(side.size());
+
+  DifferenceBlocks out;
+  out.inflow.assign(static_cast<std::size_t>(nf), 0);
+  for (std::size_t k = 0; k < grid.n_lines(); ++k) out.inflow[grid.index(grid.n_streamwise() - 1, k)] = 1;
+
+  Eigen::MatrixXd k1y_side(n_side, n);
+  for (Eigen::Index q = 0; q < n_side; ++q) {
+    const auto row = side[static_cast<std::size_t>(q)].panel;
+    out.side_rows.push_back(row);
+    k1y_side.row(q) = fs_k1y.row(static_cast<Eigen::Index>(row));
+  }
+  // Q = K1y_side A_D^-1 restricted to the free-surface columns: A_D^T Z = K1y_side^T.
+  Eigen::MatrixXd q_side;
+  if (n_side > 0) {
+    Eigen::MatrixXd a_t(n, n);
+    a_t.leftCols(nb) = hull_kn.transpose();
+    a_t.rightCols(nf) = fs_k0.transpose();
+    const DenseLu<double> lu(std::move(a_t));
+    q_side = lu.solve(k1y_side.transpose()).bottomRows(nf).transpose();  // n_side x nf
+  }
+  // E M = D M - S (Q M) on the side rows.
+  auto apply_e = [&](const Eigen::MatrixXd& m) {
+    Eigen::MatrixXd e = d * m;
+    if (n_side > 0) {
+      const Eigen::MatrixXd qm = q_side * m;
+      for (Eigen::Index q = 0; q < n_side; ++q)
+        e.row(static_cast<Eigen::Index>(side[static_cast<std::size_t>(q)].panel)) -=
+            side[static_cast<std::size_t>(q)].slope * qm.row(q);
+    }
+    return e;
+  };
+  out.first = d * fs_k0;
+  for (Eigen::Index q = 0; q < n_side; ++q)
+    out.first.row(static_cast<Eigen::Index>(side[static_cast<std::size_t>(q)].panel)) -=
+        side[static_cast<std::size_t>(q)].slope * k1y_side.row(q);
+  for (Eigen::Index r = 0; r < nf; ++r)
+    if (out.inflow[static_cast<std::size_t>(r)] != 0) out.first.row(r).setZero();
+  out.second = apply_e(out.first);
+  if (n_side > 0) {
+    const Eigen::MatrixXd e_k0 = apply_e(fs_k0);
+    out.side_correction.resize(n_side, n);
+    for (Eigen::Index q = 0; q < n_side; ++q) {
+      const auto row = static_cast<Eigen::Index>(side[static_cast<std::size_t>(q)].panel);
+      out.side_correction.row(q) = out.first.row(row) - e_k0.row(row);
+    }
+  }
+  return out;
+}
+
+}  // namespace seakeep::frequency
