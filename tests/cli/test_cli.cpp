@@ -308,7 +308,7 @@ TEST(Cli, RankineZeroSpeedCaseTakesTheBeach) {
     }
   EXPECT_EQ(beam_rows, 2);
   const std::string json = file_text(out / "run.json");
-  for (const char* key : {"radiation_condition", "\"beach\"", "auto: zero speed", "beach_width_wavelengths"})
+  for (const char* key : {"radiation_condition", "\"beach\"", "auto: zero speed", "beach_width_wavelengths", "beach_derivatives"})
     EXPECT_NE(json.find(key), std::string::npos) << key;
 }
 

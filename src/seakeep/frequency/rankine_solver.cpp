@@ -268,8 +268,10 @@ void RankineSolver::build(const mesh::PanelMesh& hull, const freesurface::FreeSu
     bool uniform = !lateral_flow_;
     for (const auto& f : flow_.surface) uniform = uniform && f.dx_w2 == 0.0 && f.phi_zz == 0.0;
     SEAKEEP_REQUIRE(uniform && !compress,
-                    "finite-difference free-surface derivatives are implemented for the Neumann-Kelvin base flow "
-                    "on the dense path only (" << n_hull_ + n_fs_ << " unknowns; case key solver.linear = \"dense\")");
+                    "finite-difference free-surface derivatives (free_surface.beach_derivatives = \"differences\") "
+                    "are implemented for the Neumann-Kelvin base flow (run.linearization = \"neumann-kelvin\") on "
+                    "the dense path only (solver.linear = \"dense\"; this system has "
+                        << n_hull_ + n_fs_ << " unknowns)");
   }
   if (compress) {
     build_compressed(hull, grid, streaming || lateral_flow_);

@@ -331,6 +331,10 @@ Case parse_case(std::string_view text, const std::string& name, const std::files
   RunInput& run = c.run;
   run.method = r.string("run", "method").value_or(run.method);
   run.linearization = r.string("run", "linearization").value_or(run.linearization);
+  if (fs.beach_derivatives == "differences" && run.linearization != "neumann-kelvin")
+    r.fail(r.where("free_surface", "beach_derivatives"),
+           "free_surface.beach_derivatives = \"differences\" is implemented for run.linearization = "
+           "\"neumann-kelvin\" only, got \"" + run.linearization + "\"");
   run.m_terms = r.string("run", "m_terms").value_or(run.m_terms);
   run.froude = r.list("run", "froude");
   run.speed = r.list("run", "speed");
