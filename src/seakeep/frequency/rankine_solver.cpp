@@ -3,8 +3,6 @@
 
 #include "seakeep/frequency/rankine_solver.hpp"
 
-#include "seakeep/frequency/difference_blocks.hpp"
-
 #include "seakeep/baseflow/double_body_flow.hpp"
 #include "seakeep/baseflow/m_terms.hpp"
 #include "seakeep/core/dense_lu.hpp"
