@@ -9,8 +9,11 @@
 // Run: build/release/bench/thin_ship_convergence [B/L,...] [Fr,...] [ppl,...] [hull panels length]
 //      [hull panels girth] [upstream] [downstream] [side]   (extents in ship lengths)
 //      [waterline refinement: the free-surface rows at the hull h / r wide, growing to h; 1 uniform]
+//      [dense | compressed: the steady solver, or frequency::RankineSolver::steady_forces on the
+//       compressed path (t_lu_s is then the GMRES time, the iterations printed after it)]
 
 #include "../frequency/arguments.hpp"
+#include "seakeep/frequency/rankine_solver.hpp"
 #include "seakeep/hull/wigley.hpp"
 #include "seakeep/mesh/hull_meshing.hpp"
 #include "seakeep/resistance/michell_integral.hpp"
@@ -35,6 +38,7 @@ int main(int argc, char** argv) {
   const double downstream = argc > 7 ? std::stod(argv[7]) : 0.5;
   const double side = argc > 8 ? std::stod(argv[8]) : 0.4;
   const double refinement = argc > 9 ? std::stod(argv[9]) : 1.0;
+  const bool compressed = argc > 10 && std::string(argv[10]) == "compressed";
   const Environment env;
   const double length = 1.0;
   std::printf("# standard Wigley, L = %.1f m, T/L = 1/16; hull %d x %d panels (port half, cosine ends);\n", length,
@@ -59,11 +63,24 @@ int main(int argc, char** argv) {
         const freesurface::FreeSurfaceGrid grid(
             waterline, {.upstream = upstream, .downstream = downstream, .side = side, .panels_per_length = ppl,
                        .waterline_refinement = refinement});
-        const auto s = resistance::solve_steady_neumann_kelvin(hull, grid, speed, env);
         const double ppw = 2.0 * std::numbers::pi * fr * fr * ppl;  // panels per transverse wavelength
-        std::printf("%6.3f %5.2f %5.0f %7.1f %6zu %11.4e %11.4e %8.4f %8.2f %8.2f\n", b_over_l, fr, ppl, ppw,
-                    s.n_unknowns, s.wave_resistance_coefficient, cw_michell,
-                    s.wave_resistance_coefficient / cw_michell - 1.0, s.timings.assembly, s.timings.factorization);
+        if (compressed) {
+          const auto t0 = std::chrono::steady_clock::now();
+          const frequency::RankineSolver solver(hull, grid, speed, env, Eigen::Vector3d::Zero(),
+                                                frequency::ForceForm::pressure, {}, frequency::HullCollocation::centroid,
+                                                {.kind = frequency::LinearSolverKind::compressed});
+          const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          const auto f = solver.steady_forces();
+          const double cw = resistance::resistance_coefficient(f.wave_resistance, env.rho, speed, hull.wetted_area());
+          std::printf("%6.3f %5.2f %5.0f %7.1f %6zu %11.4e %11.4e %8.4f %8.2f %8.2f %4d\n", b_over_l, fr, ppl, ppw,
+                      solver.n_unknowns(), cw, cw_michell, cw / cw_michell - 1.0, build + f.timings.assembly,
+                      f.timings.solves, f.report.iterations);
+        } else {
+          const auto s = resistance::solve_steady_neumann_kelvin(hull, grid, speed, env);
+          std::printf("%6.3f %5.2f %5.0f %7.1f %6zu %11.4e %11.4e %8.4f %8.2f %8.2f\n", b_over_l, fr, ppl, ppw,
+                      s.n_unknowns, s.wave_resistance_coefficient, cw_michell,
+                      s.wave_resistance_coefficient / cw_michell - 1.0, s.timings.assembly, s.timings.factorization);
+        }
         std::fflush(stdout);
       }
     }

@@ -568,6 +568,34 @@ FieldSamples RankineSolver::field_at(double omega, std::span<const Vec3> points,
   return out;
 }
 
+SteadyForces RankineSolver::steady_forces() const {
+  SEAKEEP_REQUIRE(radiation_condition_.kind == RadiationConditionKind::shifted_collocation && flow_.speed > 0.0 &&
+                      !lateral_flow_,
+                  "the steady problem needs the shifted collocation, U > 0 and the uniform stream (Neumann-Kelvin), "
+                  "got U = " << flow_.speed << " m/s");
+  for (const auto& f : flow_.surface)
+    SEAKEEP_REQUIRE(f.dx_w2 == 0.0 && f.phi_zz == 0.0, "the steady problem needs the uniform stream (Neumann-Kelvin)");
+  const Parity& p = parity_[0];  // the steady flow is y-even
+  const auto nb = static_cast<Eigen::Index>(n_hull_);
+  MatrixXc b = MatrixXc::Zero(nb + static_cast<Eigen::Index>(n_fs_), 1);
+  b.col(0).head(nb) = flow_.speed * normals_.col(0).cast<Complex>();
+  SteadyForces out;
+  const MatrixXc sigma = solve_system(p, SurfaceCondition::linearized, 0.0, {}, b, out.timings, out.report);
+  const auto t0 = Clock::now();
+  const MatrixXc phi_x = hull_fields(p, sigma)[1];
+  // p = rho U phi_x; n_1, n_3, n_5 and p are y-even, so the starboard half doubles the port half.
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();  // F_1, F_3, F_5
+  for (Eigen::Index i = 0; i < nb; ++i) {
+    const double pressure = env_.rho * flow_.speed * phi_x(i, 0).real();
+    force -= 2.0 * pressure * areas_(i) * Eigen::Vector3d(normals_(i, 0), normals_(i, 2), normals_(i, 4));
+  }
+  out.wave_resistance = -force(0);
+  out.sinkage_force = force(1);
+  out.trim_moment = force(2);
+  out.timings.forces += seconds_since(t0);
+  return out;
+}
+
 FrequencyResult RankineSolver::solve(double omega, std::span<const IncidentWave> waves, bool with_elevation) const {
   const Eigen::VectorXd nu = surface_damping(omega);
   const std::array<MatrixXc, 2> forcing = wave_forcing(omega, waves);

@@ -266,6 +266,15 @@ struct PhaseTimings {
   double forces = 0.0;
 };
 
+/// The steady wave forces of RankineSolver::steady_forces: F = -int p n dS over both halves.
+struct SteadyForces {
+  double wave_resistance = 0.0;  ///< R_w = -F_1, drag positive [N]
+  double sinkage_force = 0.0;    ///< F_3, upward positive [N]
+  double trim_moment = 0.0;      ///< F_5 about the solver's reference point [N m]
+  LinearSolveReport report;      ///< the GMRES iterations on the compressed path
+  PhaseTimings timings;
+};
+
 /// Everything one encounter frequency gives.
 struct FrequencyResult {
   double omega = 0.0;                       ///< encounter frequency [rad/s]
@@ -318,6 +327,14 @@ class RankineSolver {
 
   /// A and B at encounter frequency omega (solve() without waves).
   [[nodiscard]] results::RadiationCoefficients radiation(double omega) const;
+
+  /// The steady (omega -> 0) Neumann-Kelvin problem on this solver's grid and linear solver (dense
+  /// or compressed): hull rows n . grad phi = U n_x, the free-surface rows at omega = 0
+  /// (U^2 phi_xx + g phi_z = 0 at the shifted collocation points), p = rho U phi_x on the hull.
+  /// The same problem as resistance::solve_steady_neumann_kelvin, which is dense only; this one
+  /// reaches the grids of the compressed path. Needs the shifted collocation and the uniform
+  /// stream (Neumann-Kelvin) at U > 0.
+  [[nodiscard]] SteadyForces steady_forces() const;
 
   /// radiation() at each frequency (strictly increasing), as the hand-off table; prints nothing.
   [[nodiscard]] results::RadiationTable radiation_table(std::span<const double> omegas) const;
