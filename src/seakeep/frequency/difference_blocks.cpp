@@ -19,13 +19,17 @@ DifferenceBlocks difference_blocks(const freesurface::FreeSurfaceGrid& grid, dou
                       fs_k0.cols() == n && fs_k1y.rows() == nf && fs_k1y.cols() == n,
                   "difference blocks: inconsistent sizes (hull " << nb << " rows, free surface " << nf << " rows, "
                                                                   << grid.mesh().n_panels() << " grid panels)");
-  std::vector<freesurface::LineSlope> side;
-  const Eigen::SparseMatrix<double> d = freesurface::x_derivative(grid, parity_sign, &side);
-  const auto n_side = static_cast<Eigen::Index>(side.size());
+  std::vector<freesurface::LineSlope> beside;
+  const Eigen::SparseMatrix<double> d = freesurface::x_derivative(grid, parity_sign, &beside);
 
   DifferenceBlocks out;
   out.inflow.assign(static_cast<std::size_t>(nf), 0);
   for (std::size_t k = 0; k < grid.n_lines(); ++k) out.inflow[grid.index(grid.n_streamwise() - 1, k)] = 1;
+  // The inflow rows are held at rest, so only the others take the side terms.
+  std::vector<freesurface::LineSlope> side;
+  for (const auto& b : beside)
+    if (out.inflow[b.panel] == 0) side.push_back(b);
+  const auto n_side = static_cast<Eigen::Index>(side.size());
 
   Eigen::MatrixXd k1y_side(n_side, n);
   for (Eigen::Index q = 0; q < n_side; ++q) {
@@ -42,30 +46,22 @@ DifferenceBlocks difference_blocks(const freesurface::FreeSurfaceGrid& grid, dou
     const DenseLu<double> lu(std::move(a_t));
     q_side = lu.solve(k1y_side.transpose()).bottomRows(nf).transpose();  // n_side x nf
   }
-  // E M = D M - S (Q M) on the side rows.
-  auto apply_e = [&](const Eigen::MatrixXd& m) {
-    Eigen::MatrixXd e = d * m;
-    if (n_side > 0) {
-      const Eigen::MatrixXd qm = q_side * m;
-      for (Eigen::Index q = 0; q < n_side; ++q)
-        e.row(static_cast<Eigen::Index>(side[static_cast<std::size_t>(q)].panel)) -=
-            side[static_cast<std::size_t>(q)].slope * qm.row(q);
-    }
-    return e;
-  };
+  // phi_x = X sigma, X = D K0 - S K1y; phi_xx = E X with E M = D M - S (Q M) on the side rows.
   out.first = d * fs_k0;
   for (Eigen::Index q = 0; q < n_side; ++q)
     out.first.row(static_cast<Eigen::Index>(side[static_cast<std::size_t>(q)].panel)) -=
         side[static_cast<std::size_t>(q)].slope * k1y_side.row(q);
   for (Eigen::Index r = 0; r < nf; ++r)
     if (out.inflow[static_cast<std::size_t>(r)] != 0) out.first.row(r).setZero();
-  out.second = apply_e(out.first);
+  out.second = d * out.first;
   if (n_side > 0) {
-    const Eigen::MatrixXd e_k0 = apply_e(fs_k0);
+    const Eigen::MatrixXd q_first = q_side * out.first, q_k0 = q_side * fs_k0;
     out.side_correction.resize(n_side, n);
     for (Eigen::Index q = 0; q < n_side; ++q) {
-      const auto row = static_cast<Eigen::Index>(side[static_cast<std::size_t>(q)].panel);
-      out.side_correction.row(q) = out.first.row(row) - e_k0.row(row);
+      const auto& sq = side[static_cast<std::size_t>(q)];
+      out.second.row(static_cast<Eigen::Index>(sq.panel)) -= sq.slope * q_first.row(q);
+      // X - E K0 on a side row (the D K0 terms cancel): y' (Q K0 - K1y).
+      out.side_correction.row(q) = sq.slope * (q_k0.row(q) - k1y_side.row(q));
     }
   }
   return out;

@@ -263,9 +263,7 @@ void RankineSolver::build(const mesh::PanelMesh& hull, const freesurface::FreeSu
                          n_hull_ + n_fs_ > linear_options_.automatic_limit);
   const bool differences = streaming && radiation_condition_.derivative == SurfaceDerivative::differences;
   if (differences) {
-    bool uniform = !lateral_flow_;
-    for (const auto& f : flow_.surface) uniform = uniform && f.dx_w2 == 0.0 && f.phi_zz == 0.0;
-    SEAKEEP_REQUIRE(uniform && !compress,
+    SEAKEEP_REQUIRE(uniform_stream() && !compress,
                     "finite-difference free-surface derivatives (free_surface.beach_derivatives = \"differences\") "
                     "are implemented for the Neumann-Kelvin base flow (run.linearization = \"neumann-kelvin\") on "
                     "the dense path only (solver.linear = \"dense\"; this system has "
@@ -568,13 +566,17 @@ FieldSamples RankineSolver::field_at(double omega, std::span<const Vec3> points,
   return out;
 }
 
+bool RankineSolver::uniform_stream() const {
+  if (lateral_flow_) return false;
+  return std::all_of(flow_.surface.begin(), flow_.surface.end(),
+                     [](const freesurface::SurfaceFlow& f) { return f.dx_w2 == 0.0 && f.phi_zz == 0.0; });
+}
+
 SteadyForces RankineSolver::steady_forces() const {
   SEAKEEP_REQUIRE(radiation_condition_.kind == RadiationConditionKind::shifted_collocation && flow_.speed > 0.0 &&
-                      !lateral_flow_,
+                      uniform_stream(),
                   "the steady problem needs the shifted collocation, U > 0 and the uniform stream (Neumann-Kelvin), "
                   "got U = " << flow_.speed << " m/s");
-  for (const auto& f : flow_.surface)
-    SEAKEEP_REQUIRE(f.dx_w2 == 0.0 && f.phi_zz == 0.0, "the steady problem needs the uniform stream (Neumann-Kelvin)");
   const Parity& p = parity_[0];  // the steady flow is y-even
   const auto nb = static_cast<Eigen::Index>(n_hull_);
   MatrixXc b = MatrixXc::Zero(nb + static_cast<Eigen::Index>(n_fs_), 1);

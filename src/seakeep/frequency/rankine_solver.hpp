@@ -394,6 +394,8 @@ class RankineSolver {
   // row (nf x 7); nu: the beach damping of each row (empty: none).
   [[nodiscard]] Eigen::Matrix<Complex, Eigen::Dynamic, 7> surface_coefficients(SurfaceCondition condition, double omega,
                                                                               const Eigen::VectorXd& nu) const;
+  // The base flow on z = 0 is the uniform stream (Neumann-Kelvin): no v, d(W^2) or Phi_zz.
+  [[nodiscard]] bool uniform_stream() const;
   // SurfaceDerivative::differences: 1 on the inflow rows, held at phi = 0 (empty otherwise).
   std::vector<char> inflow_row_;
   [[nodiscard]] MatrixXc system(const Parity& p, SurfaceCondition condition, double omega,
