@@ -10,19 +10,23 @@ the Neumann-Kelvin problem's own departure from Michell (the hull's thickness). 
 grid (hull mesh, extents, density) with three or more beams, prints the least-squares line in B/L (its intercept e and
 the thickness part a * 0.02 at B/L = 0.02) and the same two from the quadratic through the
 points and from a fit e + c (B/L) ln(B/L), as a check of how much the split depends on the form
-of the correction.
-Run: python3 bench/resistance/thickness_split.py bench/results/thin_ship_convergence.txt
+of the correction. With --complete, the same for the exact-Bernoulli pressure force (the
+full/Mi-1 column, 13th, of the rows that have it; resistance/near_field_resistance.hpp).
+Run: python3 bench/resistance/thickness_split.py [--complete] bench/results/thin_ship_convergence.txt
 """
 import collections
 import fileinput
 import re
+import sys
 
 import numpy as np
 
 # A grid is named by the headers the bench prints before its rows (hull panels, extents).
+complete = "--complete" in sys.argv[1:]
+column = 12 if complete else 7
 rows = collections.defaultdict(dict)
 hull, extents = "", ""
-for line in fileinput.input():
+for line in fileinput.input([a for a in sys.argv[1:] if a != "--complete"]):
     if line.startswith("# standard Wigley"):
         hull = re.search(r"hull (\d+ x \d+)", line).group(1)
         continue
@@ -30,10 +34,10 @@ for line in fileinput.input():
         extents = ", ".join(re.findall(r"(\d+\.\d+) L", line))
         continue
     parts = line.split()
-    if len(parts) < 8 or line.lstrip().startswith("#"):
+    if len(parts) <= column or line.lstrip().startswith("#"):
         continue
     try:
-        beam, fr, ppl, dev = float(parts[0]), float(parts[1]), float(parts[2]), float(parts[7])
+        beam, fr, ppl, dev = float(parts[0]), float(parts[1]), float(parts[2]), float(parts[column])
     except ValueError:
         continue
     rows[(hull, extents, fr, ppl)][beam] = dev  # a later row for the same case replaces an earlier one

@@ -10,7 +10,9 @@
 //      [hull panels girth] [upstream] [downstream] [side]   (extents in ship lengths)
 //      [waterline refinement: the free-surface rows at the hull h / r wide, growing to h; 1 uniform]
 //      [dense | compressed: the steady solver, or frequency::RankineSolver::steady_forces on the
-//       compressed path (t_lu_s is then the GMRES time, the iterations printed after it)]
+//       compressed path (t_lu_s is then the GMRES time, its iterations in `its`; 0 for dense)]
+// The last four columns: Cw with the exact-Bernoulli pressure (resistance/near_field_resistance.hpp),
+// its deviation from Michell, and the quadratic and waterline parts over the linear one.
 
 #include "../frequency/arguments.hpp"
 #include "seakeep/frequency/rankine_solver.hpp"
@@ -45,8 +47,15 @@ int main(int argc, char** argv) {
               panels_length, panels_girth);
   std::printf("# free surface %.2f L ahead, %.2f L behind, %.2f L aside, waterline refinement %.2f; Cw = R / (rho U^2 S / 2), S of the mesh\n",
               upstream, downstream, side, refinement);
-  std::printf("%6s %5s %5s %7s %6s %11s %11s %8s %8s %8s\n", "B/L", "Fr", "ppl", "ppw", "N", "Cw_NK", "Cw_Michell",
-              "NK/Mi-1", "t_asm_s", "t_lu_s");
+  std::printf("%6s %5s %5s %7s %6s %11s %11s %8s %8s %8s %4s %11s %8s %8s %8s\n", "B/L", "Fr", "ppl", "ppw", "N",
+              "Cw_NK", "Cw_Michell", "NK/Mi-1", "t_asm_s", "t_lu_s", "its", "Cw_full", "full/Mi-1", "quad/lin",
+              "wl/lin");
+  // The row's last columns: the exact-Bernoulli Cw, its deviation, and the parts over the linear one.
+  const auto print_parts = [](const resistance::NearFieldResistance& r, double cw, double cw_michell) {
+    const double cw_full = cw * r.complete() / r.linear;
+    std::printf(" %11.4e %9.4f %8.4f %8.4f\n", cw_full, cw_full / cw_michell - 1.0, r.quadratic / r.linear,
+                r.waterline / r.linear);
+  };
   for (const double b_over_l : beams) {
     const hull::WigleyHull wigley(
         {.name = "standard", .a1 = 0.0, .a2 = 0.0, .alpha = 0.0, .length = length, .beam = b_over_l * length,
@@ -72,14 +81,16 @@ int main(int argc, char** argv) {
           const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           const auto f = solver.steady_forces();
           const double cw = resistance::resistance_coefficient(f.wave_resistance, env.rho, speed, hull.wetted_area());
-          std::printf("%6.3f %5.2f %5.0f %7.1f %6zu %11.4e %11.4e %8.4f %8.2f %8.2f %4d\n", b_over_l, fr, ppl, ppw,
+          std::printf("%6.3f %5.2f %5.0f %7.1f %6zu %11.4e %11.4e %8.4f %8.2f %8.2f %4d", b_over_l, fr, ppl, ppw,
                       solver.n_unknowns(), cw, cw_michell, cw / cw_michell - 1.0, build + f.timings.assembly,
                       f.timings.solves, f.report.iterations);
+          print_parts(f.resistance_parts, cw, cw_michell);
         } else {
           const auto s = resistance::solve_steady_neumann_kelvin(hull, grid, speed, env);
-          std::printf("%6.3f %5.2f %5.0f %7.1f %6zu %11.4e %11.4e %8.4f %8.2f %8.2f\n", b_over_l, fr, ppl, ppw,
+          std::printf("%6.3f %5.2f %5.0f %7.1f %6zu %11.4e %11.4e %8.4f %8.2f %8.2f %4d", b_over_l, fr, ppl, ppw,
                       s.n_unknowns, s.wave_resistance_coefficient, cw_michell,
-                      s.wave_resistance_coefficient / cw_michell - 1.0, s.timings.assembly, s.timings.factorization);
+                      s.wave_resistance_coefficient / cw_michell - 1.0, s.timings.assembly, s.timings.factorization, 0);
+          print_parts(s.resistance_parts, s.wave_resistance_coefficient, cw_michell);
         }
         std::fflush(stdout);
       }

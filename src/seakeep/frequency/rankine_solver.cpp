@@ -584,7 +584,11 @@ SteadyForces RankineSolver::steady_forces() const {
   SteadyForces out;
   const MatrixXc sigma = solve_system(p, SurfaceCondition::linearized, 0.0, {}, b, out.timings, out.report);
   const auto t0 = Clock::now();
-  const MatrixXc phi_x = hull_fields(p, sigma)[1];
+  const std::array<MatrixXc, 4> field = hull_fields(p, sigma);
+  const MatrixXc& phi_x = field[1];
+  Eigen::MatrixX3d grad_phi(nb, 3);
+  for (Eigen::Index c = 0; c < 3; ++c) grad_phi.col(c) = field[static_cast<std::size_t>(c) + 1].col(0).real();
+  out.resistance_parts = resistance::near_field_resistance(hull_mesh_, grad_phi, flow_.speed, env_);
   // p = rho U phi_x; n_1, n_3, n_5 and p are y-even, so the starboard half doubles the port half.
   Eigen::Vector3d force = Eigen::Vector3d::Zero();  // F_1, F_3, F_5
   for (Eigen::Index i = 0; i < nb; ++i) {

@@ -33,6 +33,7 @@
 #include "seakeep/freesurface/free_surface_flow.hpp"
 #include "seakeep/freesurface/free_surface_grid.hpp"
 #include "seakeep/mesh/panel_mesh.hpp"
+#include "seakeep/resistance/near_field_resistance.hpp"
 #include "seakeep/results/excitation_table.hpp"
 #include "seakeep/results/radiation_table.hpp"
 #include "seakeep/results/types.hpp"
@@ -269,6 +270,8 @@ struct PhaseTimings {
 /// The steady wave forces of RankineSolver::steady_forces: F = -int p n dS over both halves.
 struct SteadyForces {
   double wave_resistance = 0.0;  ///< R_w = -F_1, drag positive [N]
+  /// R_w (the linear part) and the exact-Bernoulli parts beyond it [N].
+  resistance::NearFieldResistance resistance_parts;
   double sinkage_force = 0.0;    ///< F_3, upward positive [N]
   double trim_moment = 0.0;      ///< F_5 about the solver's reference point [N m]
   LinearSolveReport report;      ///< the GMRES iterations on the compressed path

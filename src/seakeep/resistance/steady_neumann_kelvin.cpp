@@ -8,6 +8,7 @@
 #include "seakeep/influence/influence_blocks.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -91,13 +92,16 @@ SteadySolution solve_steady_neumann_kelvin(const mesh::PanelMesh& hull, const fr
   on_hull.side = influence::PlaneSide::positive;
   on_hull.target_normals = hull_normals;
   Eigen::MatrixXd a(n, n);
-  Eigen::MatrixXd hull_kx(nb, n);
+  std::array<Eigen::MatrixXd, 3> hull_k1;  // grad phi at the hull centroids, fluid side
   {
     const auto hb = influence::assemble_influence_blocks(hull_points, hull, on_hull);
     const auto hf = influence::assemble_influence_blocks(hull_points, grid.mesh(), on_hull);
     a.topLeftCorner(nb, nb) = hb.kn;
     a.topRightCorner(nb, nf) = hf.kn;
-    hull_kx << hb.k1[0], hf.k1[0];
+    for (std::size_t c = 0; c < 3; ++c) {
+      hull_k1[c].resize(nb, n);
+      hull_k1[c] << hb.k1[c], hf.k1[c];
+    }
   }
 
   // Free-surface rows: g K1z + U^2 K2xx at the shifted collocation points, z = 0- (the -sigma/2
@@ -154,7 +158,9 @@ SteadySolution solve_steady_neumann_kelvin(const mesh::PanelMesh& hull, const fr
   out.surface_sources = sigma.tail(nf);
   // p = rho U phi_x; F = -int p n dS over both halves: n_x, n_z, n_5 and p are y-even, so the
   // starboard half doubles the port half's integral.
-  const Eigen::VectorXd phi_x = hull_kx * sigma;
+  Eigen::MatrixX3d grad_phi(nb, 3);
+  for (std::size_t c = 0; c < 3; ++c) grad_phi.col(static_cast<Eigen::Index>(c)) = hull_k1[c] * sigma;
+  const auto phi_x = grad_phi.col(0);
   Eigen::Vector3d force = Eigen::Vector3d::Zero();  // F_1, F_3, F_5
   for (std::size_t i = 0; i < n_hull; ++i) {
     const auto& panel = hull.panel(i);
@@ -165,6 +171,7 @@ SteadySolution solve_steady_neumann_kelvin(const mesh::PanelMesh& hull, const fr
     force -= 2.0 * p * panel.area() * Eigen::Vector3d(nv.x(), nv.z(), n5);
   }
   out.wave_resistance = -force(0);
+  out.resistance_parts = near_field_resistance(hull, grad_phi, speed, environment);
   out.sinkage_force = force(1);
   out.trim_moment = force(2);
   out.wetted_surface = hull.wetted_area();

@@ -18,7 +18,8 @@
 /// (§6, without the hydrostatic -rho g z), the fluid-side phi_x at the hull centroids; the force
 /// on the body F = -int p n dS over the whole hull (n into the fluid), so that the wave
 /// resistance is R_w = -F_x (drag positive), the sinkage force F_3 and the trim moment F_5 about
-/// reference_point. Wave elevation eta = U phi_x / g (§6, steady limit) at the free-surface panel
+/// reference_point; from grad phi there, the exact-Bernoulli parts of R (near_field_resistance.hpp).
+/// Wave elevation eta = U phi_x / g (§6, steady limit) at the free-surface panel
 /// centroids.
 ///
 /// Frame: ship frame (x toward the bow, y to port, z up), the ship advancing at U toward +x (the
@@ -29,6 +30,7 @@
 #include "seakeep/core/environment.hpp"
 #include "seakeep/freesurface/free_surface_grid.hpp"
 #include "seakeep/mesh/panel_mesh.hpp"
+#include "seakeep/resistance/near_field_resistance.hpp"
 
 #include <Eigen/Core>
 
@@ -50,6 +52,8 @@ struct SteadyTimings {
 struct SteadySolution {
   double speed = 0.0;            ///< U [m/s]
   double wave_resistance = 0.0;  ///< R_w = -F_x, drag positive [N]
+  /// R_w (the linear part) and the exact-Bernoulli parts beyond it [N].
+  NearFieldResistance resistance_parts;
   double wetted_surface = 0.0;   ///< S of the whole hull (both halves) [m^2]
   double wave_resistance_coefficient = 0.0;  ///< C_w = R_w / (rho U^2 S / 2) [-]
   double sinkage_force = 0.0;    ///< F_3, upward positive (the dynamic lift) [N]
@@ -68,8 +72,9 @@ struct SteadySolution {
 /// panels below z = 0) at speed U on `grid` (built around the hull's waterline with
 /// collocation_shift = 1, the radiation condition of §5.3).
 /// Cost: about (n_hull + n_fs)^2 panel evaluations with second derivatives for the
-/// free-surface rows, and (n_hull + n_fs)^3 / 3 flops for the LU; memory 8 (n_hull + n_fs) n_fs
-/// bytes beyond the matrix (the K1x block kept for the elevations).
+/// free-surface rows, and (n_hull + n_fs)^3 / 3 flops for the LU; memory
+/// 8 (n_hull + n_fs) (n_fs + 3 n_hull) bytes beyond the matrix (the K1x block kept for the
+/// elevations, K1 on the hull for grad phi there).
 /// @param speed            U [m/s], > 0
 /// @param environment      rho, g
 /// @param reference_point  for the trim moment [m], ship frame

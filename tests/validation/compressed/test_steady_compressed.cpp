@@ -8,7 +8,7 @@
 /// solver written on its own (its rows checked in tests/unit/resistance): standard Wigley B/L =
 /// 0.1, Fr 0.3, hull 20 x 4, grid 0.3 L ahead, 0.5 L behind, 0.4 L aside at 20 panels per length.
 /// Dense: the same system, so round-off (1e-9). Compressed: issue 9's 1e-4 (compression 1e-6,
-/// GMRES 1e-8).
+/// GMRES 1e-8). Forces, and the exact-Bernoulli parts of R (resistance/near_field_resistance.hpp).
 
 #include "seakeep/core/error.hpp"
 #include "seakeep/frequency/rankine_solver.hpp"
@@ -41,6 +41,14 @@ TEST(SteadyCompressed, TheFrequencySolverAtZeroFrequencyGivesTheSteadySolversFor
     EXPECT_NEAR(f.wave_resistance / reference.wave_resistance, 1.0, tolerance) << path;
     EXPECT_NEAR(f.sinkage_force / reference.sinkage_force, 1.0, tolerance) << path;
     EXPECT_NEAR(f.trim_moment / reference.trim_moment, 1.0, tolerance) << path;
+    // The exact-Bernoulli parts, from grad phi on the hull (phi_y, phi_z too), to the same
+    // tolerance relative to R_w.
+    const double r = reference.wave_resistance;
+    EXPECT_NEAR(f.resistance_parts.linear, reference.resistance_parts.linear, tolerance * r) << path;
+    EXPECT_NEAR(f.resistance_parts.quadratic, reference.resistance_parts.quadratic, tolerance * r) << path;
+    EXPECT_NEAR(f.resistance_parts.waterline, reference.resistance_parts.waterline, tolerance * r) << path;
+    EXPECT_GT(std::abs(reference.resistance_parts.quadratic), 1e-3 * r);  // both parts are there to compare
+    EXPECT_GT(std::abs(reference.resistance_parts.waterline), 1e-3 * r);
   }
   const RankineSolver still(hull, grid, 0.0, env);
   EXPECT_THROW((void)still.steady_forces(), InputError);

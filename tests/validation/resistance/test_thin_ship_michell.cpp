@@ -29,10 +29,15 @@
 // Michell (17.1 % measured) and below it (the missing short waves); (2) the RMS deviation over
 // the five Froude numbers falls as B/L falls, 21.8 -> 17.0 -> 12.5 % (the thin-ship limit).
 // Runtime: 15 solves of N ~ 3000, 60-100 s on the shared 2-core machine.
+//
+// The second test checks the thin-ship ordering of the exact-Bernoulli parts of the pressure
+// force (near_field_resistance.hpp): the quadratic and waterline parts are O(B/L) relative to the
+// linear part, so their ratios to it double when the beam doubles. 9 solves of N = 1544, ~10 s.
 
 #include "seakeep/hull/wigley.hpp"
 #include "seakeep/mesh/hull_meshing.hpp"
 #include "seakeep/resistance/michell_integral.hpp"
+#include "seakeep/resistance/near_field_resistance.hpp"
 #include "seakeep/resistance/steady_neumann_kelvin.hpp"
 
 #include <gtest/gtest.h>
@@ -77,6 +82,44 @@ TEST(ThinShipMichell, NeumannKelvinApproachesMichellAsTheBeamFalls) {
   std::printf("RMS deviation over Fr: B/L 0.1 %.4f, 0.05 %.4f, 0.02 %.4f\n", rms[0], rms[1], rms[2]);
   EXPECT_LT(rms[1], rms[0]);
   EXPECT_LT(rms[2], rms[1]);
+}
+
+TEST(ThinShipMichell, ExactBernoulliPartsAreFirstOrderInTheBeam) {
+  // B/L 0.005, 0.01, 0.02 at Fr 0.25, 0.3, 0.35 (at 0.4 and 0.45 the quadratic part is below
+  // 0.3 % of the linear one and its ratio is noise); 40 x 8 hull, 40 panels per length. Measured
+  // ratios between successive beams 1.76-2.04; the tolerance 1.6-2.4 leaves the O((B/L)^2)
+  // remainder (12 % at most here) and the grid's share of it room, and excludes both an O(1)
+  // part (ratio 1) and an O((B/L)^2) one (ratio 4).
+  const Environment env;
+  const double length = 1.0;
+  const std::array<double, 3> beams{0.005, 0.01, 0.02};
+  for (const double fr : {0.25, 0.30, 0.35}) {
+    const double speed = fr * std::sqrt(env.g * length);
+    std::array<double, 3> quadratic{}, waterline{};
+    for (std::size_t b = 0; b < beams.size(); ++b) {
+      const hull::WigleyHull wigley({.name = "standard", .a1 = 0.0, .a2 = 0.0, .alpha = 0.0, .length = length,
+                                     .beam = beams[b] * length, .draft = length / 16.0});
+      const mesh::PanelMesh hull = mesh::mesh_half_breadth_hull(wigley, {.panels_length = 40, .panels_girth = 8});
+      const freesurface::FreeSurfaceGrid grid(freesurface::waterline_of(hull),
+                                              {.upstream = 0.3, .downstream = 0.5, .side = 0.4, .panels_per_length = 40});
+      const SteadySolution s = solve_steady_neumann_kelvin(hull, grid, speed, env);
+      const NearFieldResistance& r = s.resistance_parts;
+      EXPECT_NEAR(r.linear, s.wave_resistance, 1e-9 * s.wave_resistance);
+      quadratic[b] = r.quadratic / r.linear;
+      waterline[b] = r.waterline / r.linear;
+      std::printf("Fr %.2f B/L %.3f: quadratic / linear %+.4f, waterline / linear %+.4f\n", fr, beams[b], quadratic[b],
+                  waterline[b]);
+    }
+    for (std::size_t b = 1; b < beams.size(); ++b) {
+      EXPECT_GT(quadratic[b] / quadratic[b - 1], 1.6) << "Fr " << fr << " B/L " << beams[b];
+      EXPECT_LT(quadratic[b] / quadratic[b - 1], 2.4) << "Fr " << fr << " B/L " << beams[b];
+      EXPECT_GT(waterline[b] / waterline[b - 1], 1.6) << "Fr " << fr << " B/L " << beams[b];
+      EXPECT_LT(waterline[b] / waterline[b - 1], 2.4) << "Fr " << fr << " B/L " << beams[b];
+    }
+    // The bow wave's crest at the stem: the wetted strip adds drag; the quadratic part reduces it.
+    EXPECT_GT(waterline[2], 0.0) << "Fr " << fr;
+    EXPECT_LT(quadratic[2], 0.0) << "Fr " << fr;
+  }
 }
 
 }  // namespace
