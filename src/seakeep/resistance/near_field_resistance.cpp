@@ -20,13 +20,9 @@ struct WaterlinePanel {
   std::optional<std::size_t> below;  // the panel that shares the opposite edge (quadrilaterals)
 };
 
-bool same_point(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double tolerance) {
-  return (a - b).norm() <= tolerance;
-}
-
 bool has_vertex(const mesh::Panel& panel, const Eigen::Vector3d& x, double tolerance) {
   for (std::size_t k = 0; k < panel.n_vertices(); ++k)
-    if (same_point(panel.vertex(k), x, tolerance)) return true;
+    if ((panel.vertex(k) - x).norm() <= tolerance) return true;
   return false;
 }
 

@@ -17,8 +17,11 @@
 /// Neumann-Kelvin problem's own departure from Michell's integral (docs/validation.md), so which
 /// parts are kept decides that departure.
 ///
-/// eta at the waterline is taken at the centroids of the panels with an edge on z = 0 (an error of
-/// half their height times d eta / dz, first order in the hull mesh).
+/// eta at the waterline: phi_x extrapolated to z = 0 from the centroids of each panel with an edge
+/// there and of the panel below it (second order in the row height; the panel's own value where
+/// none is below, as at a triangle). On the Wigley of B/L = 0.02 at Fr 0.3 the waterline part is
+/// 2.75 / 2.97 / 3.00 % of the linear one on hulls of 40 x 8 / 80 x 16 / 160 x 32 panels, against
+/// 2.46 / 2.78 / 2.91 % with the centroid values.
 ///
 /// Frame: ship frame (x toward the bow, y to port, z up). Units: SI.
 

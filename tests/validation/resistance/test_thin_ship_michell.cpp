@@ -49,6 +49,20 @@
 namespace seakeep::resistance {
 namespace {
 
+// The standard Wigley of the header (L = 1 m), its 40 x 8 half-hull mesh and the free-surface
+// grid 0.3 L ahead, 0.5 L behind, 0.4 L aside at `ppl` panels per length.
+struct ThinWigley {
+  ThinWigley(double b_over_l, double ppl)
+      : wigley({.name = "standard", .a1 = 0.0, .a2 = 0.0, .alpha = 0.0, .length = 1.0, .beam = b_over_l,
+                .draft = 1.0 / 16.0}),
+        hull(mesh::mesh_half_breadth_hull(wigley, {.panels_length = 40, .panels_girth = 8})),
+        grid(freesurface::waterline_of(hull),
+             {.upstream = 0.3, .downstream = 0.5, .side = 0.4, .panels_per_length = ppl}) {}
+  hull::WigleyHull wigley;
+  mesh::PanelMesh hull;
+  freesurface::FreeSurfaceGrid grid;
+};
+
 TEST(ThinShipMichell, NeumannKelvinApproachesMichellAsTheBeamFalls) {
   const Environment env;
   const double length = 1.0;
@@ -56,11 +70,8 @@ TEST(ThinShipMichell, NeumannKelvinApproachesMichellAsTheBeamFalls) {
   const std::array<double, 5> froudes{0.25, 0.30, 0.35, 0.40, 0.45};
   std::array<double, 3> rms{};
   for (std::size_t b = 0; b < beams.size(); ++b) {
-    const hull::WigleyHull wigley({.name = "standard", .a1 = 0.0, .a2 = 0.0, .alpha = 0.0, .length = length,
-                                   .beam = beams[b] * length, .draft = length / 16.0});
-    const mesh::PanelMesh hull = mesh::mesh_half_breadth_hull(wigley, {.panels_length = 40, .panels_girth = 8});
-    const freesurface::FreeSurfaceGrid grid(freesurface::waterline_of(hull),
-                                            {.upstream = 0.3, .downstream = 0.5, .side = 0.4, .panels_per_length = 60});
+    const ThinWigley c(beams[b], 60);
+    const auto& [wigley, hull, grid] = c;
     double sum = 0.0;
     for (const double fr : froudes) {
       const double speed = fr * std::sqrt(env.g * length);
@@ -97,12 +108,8 @@ TEST(ThinShipMichell, ExactBernoulliPartsAreFirstOrderInTheBeam) {
     const double speed = fr * std::sqrt(env.g * length);
     std::array<double, 3> quadratic{}, waterline{};
     for (std::size_t b = 0; b < beams.size(); ++b) {
-      const hull::WigleyHull wigley({.name = "standard", .a1 = 0.0, .a2 = 0.0, .alpha = 0.0, .length = length,
-                                     .beam = beams[b] * length, .draft = length / 16.0});
-      const mesh::PanelMesh hull = mesh::mesh_half_breadth_hull(wigley, {.panels_length = 40, .panels_girth = 8});
-      const freesurface::FreeSurfaceGrid grid(freesurface::waterline_of(hull),
-                                              {.upstream = 0.3, .downstream = 0.5, .side = 0.4, .panels_per_length = 40});
-      const SteadySolution s = solve_steady_neumann_kelvin(hull, grid, speed, env);
+      const ThinWigley c(beams[b], 40);
+      const SteadySolution s = solve_steady_neumann_kelvin(c.hull, c.grid, speed, env);
       const NearFieldResistance& r = s.resistance_parts;
       EXPECT_NEAR(r.linear, s.wave_resistance, 1e-9 * s.wave_resistance);
       quadratic[b] = r.quadratic / r.linear;
