@@ -24,7 +24,8 @@
 // Michell, and at B/L = 0.02 it is 5.0-5.8 % (Fr 0.3), 5.3-6.0 % (0.4) and 6.0-6.9 % (0.45)
 // below Michell, the same from 100 to 200 panels per length and on a hull of 160 x 32
 // (bench/resistance/thickness_split.py, docs/validation.md): no converged Neumann-Kelvin value
-// comes within 5 % at the humps.
+// with the linear force comes within 5 % at the humps. With the exact-Bernoulli force (below)
+// that departure is 3.1-4.7 % at Fr 0.3 and 0.4, and still 5.6-6.4 % at Fr 0.45.
 // Asserted, with tolerances at what is measured: (1) at B/L = 0.02 every Fr lies within 18 % of
 // Michell (17.1 % measured) and below it (the missing short waves); (2) the RMS deviation over
 // the five Froude numbers falls as B/L falls, 21.8 -> 17.0 -> 12.5 % (the thin-ship limit).
