@@ -100,7 +100,7 @@ TEST(ThinShipMichell, ExactBernoulliPartsAreFirstOrderInTheBeam) {
   // B/L 0.005, 0.01, 0.02 at Fr 0.25, 0.3, 0.35 (at 0.4 and 0.45 the quadratic part is below
   // 0.3 % of the linear one and its ratio is noise); 40 x 8 hull, 40 panels per length. Measured
   // ratios between successive beams 1.73-2.04; the tolerance 1.6-2.4 leaves the O((B/L)^2)
-  // remainder (12 % at most here) and the grid's share of it room, and excludes both an O(1)
+  // remainder (14 % at most here) and the grid's share of it room, and excludes both an O(1)
   // part (ratio 1) and an O((B/L)^2) one (ratio 4).
   const Environment env;
   const double length = 1.0;
