@@ -10,7 +10,7 @@
 ///   quadratic : -(rho / 2) int |grad phi|^2 n_x dS      (O(eps^3) for a hull of beam ratio eps)
 ///   waterline : (rho g / 2) oint eta^2 n_x / |n_h| dl   (the wetted strip between z = 0 and the
 ///               wave, hydrostatic pressure rho g (eta - z) on it; eta = U phi_x / g; O(eps^3))
-/// (the hydrostatic -rho g z gives no x-force on a hull cut at z = 0). These are the force
+/// (the hydrostatic -rho g z gives no x-force on a hull cut at z = 0). Together they are the
 /// force on S_B of theory/2 §2.7, with the exact Bernoulli pressure on the exact wetted
 /// surface, expanded to third order in the perturbation for the linear solution. Thin-ship theory
 /// keeps the linear part only; the other two are O(eps) relative to it: the same order as the
