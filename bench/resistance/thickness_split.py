@@ -21,17 +21,20 @@ import sys
 
 import numpy as np
 
-# A grid is named by the headers the bench prints before its rows (hull panels, extents).
+# A grid is named by the headers the bench prints before its rows (hull panels, extents, and the
+# waterline refinement r of the free-surface rows at the hull).
 complete = "--complete" in sys.argv[1:]
 column = 12 if complete else 7
 rows = collections.defaultdict(dict)
-hull, extents = "", ""
+hull, extents, refinement = "", "", 1.0
 for line in fileinput.input([a for a in sys.argv[1:] if a != "--complete"]):
     if line.startswith("# standard Wigley"):
         hull = re.search(r"hull (\d+ x \d+)", line).group(1)
         continue
     if line.startswith("# free surface"):
         extents = ", ".join(re.findall(r"(\d+\.\d+) L", line))
+        refined = re.search(r"waterline refinement (\d+\.\d+)", line)
+        refinement = float(refined.group(1)) if refined else 1.0
         continue
     parts = line.split()
     if len(parts) <= column or line.lstrip().startswith("#"):
@@ -40,10 +43,10 @@ for line in fileinput.input([a for a in sys.argv[1:] if a != "--complete"]):
         beam, fr, ppl, dev = float(parts[0]), float(parts[1]), float(parts[2]), float(parts[column])
     except ValueError:
         continue
-    rows[(hull, extents, fr, ppl)][beam] = dev  # a later row for the same case replaces an earlier one
+    rows[(hull, extents, refinement, fr, ppl)][beam] = dev  # a later row for the same case replaces an earlier one
 
-print(f"{'hull':>7} {'ahead, behind, aside':>20} {'Fr':>5} {'ppl':>5} {'B/L values':>20} {'deviations %':>26} {'e line %':>8} {'t line %':>9} {'e quad %':>9} {'t quad %':>9} {'e log %':>8} {'t log %':>8}")
-for (hull, extents, fr, ppl), by_beam in sorted(rows.items()):
+print(f"{'hull':>7} {'ahead, behind, aside':>20} {'r':>4} {'Fr':>5} {'ppl':>5} {'B/L values':>20} {'deviations %':>26} {'e line %':>8} {'t line %':>9} {'e quad %':>9} {'t quad %':>9} {'e log %':>8} {'t log %':>8}")
+for (hull, extents, refinement, fr, ppl), by_beam in sorted(rows.items()):
     if len(by_beam) < 3:
         continue
     b = np.array(sorted(by_beam))
@@ -55,7 +58,7 @@ for (hull, extents, fr, ppl), by_beam in sorted(rows.items()):
     # a correction c B/L ln(B/L), the form a weak singularity at the stem or the waterline gives
     log_fit, _, _, _ = np.linalg.lstsq(np.column_stack([np.ones_like(b), b * np.log(b)]), d, rcond=None)
     log_thickness = log_fit[1] * 0.02 * np.log(0.02)
-    print(f"{hull:>7} {extents:>20} {fr:5.2f} {ppl:5.0f} {','.join(f'{x:g}' for x in b):>20} "
+    print(f"{hull:>7} {extents:>20} {refinement:4.1f} {fr:5.2f} {ppl:5.0f} {','.join(f'{x:g}' for x in b):>20} "
           f"{' '.join(f'{100 * x:+6.2f}' for x in d):>26} {100 * intercept:+8.2f} {100 * slope * 0.02:+9.2f} "
           f"{100 * quad[2]:+9.2f} {100 * quad_thickness:+9.2f} "
           f"{100 * log_fit[0]:+8.2f} {100 * log_thickness:+8.2f}")

@@ -6,6 +6,7 @@
 #include "seakeep/core/dense_lu.hpp"
 #include "seakeep/core/error.hpp"
 #include "seakeep/influence/influence_blocks.hpp"
+#include "seakeep/resistance/sawtooth_mode.hpp"
 
 #include <algorithm>
 #include <array>
@@ -147,7 +148,20 @@ SteadySolution solve_steady_neumann_kelvin(const mesh::PanelMesh& hull, const fr
     std::ostringstream what;
     what << "the steady Neumann-Kelvin system (" << n << " unknowns, U = " << speed << " m/s, grid '"
          << grid.mesh().name() << "')";
-    require_regular(lu, what.str());
+    try {
+      require_regular(lu, what.str());
+    } catch (const ConvergenceError& singular) {
+      // Name the cause when it is the shifted collocation's downstream mode (sawtooth_mode.hpp).
+      const SawtoothMargin m = worst_sawtooth_margin(grid, speed, environment.g);
+      if (m.ratio() >= 1.0) throw;
+      std::ostringstream message;
+      message << singular.what() << ". The grid admits the shifted collocation's downstream sawtooth mode: "
+              << "free-surface panel " << m.panel << " (" << m.streamwise_length << " m streamwise, " << m.width
+              << " m across) has U^2 / (g a) = " << m.froude << " below the threshold F*(a / b) = " << m.threshold
+              << "; make the streamwise spacing smaller than U^2 / (g F*) = " << speed * speed / (environment.g * m.threshold)
+              << " m, or the rows wider";
+      throw ConvergenceError(message.str(), singular.iterations(), singular.residual());
+    }
   }
   t0 = Clock::now();
   const Eigen::VectorXd sigma = lu.solve(b);

@@ -170,6 +170,8 @@ TEST(SteadyNeumannKelvin, NumericallySingularSystemIsAnErrorNotAnAnswer) {
   } catch (const ConvergenceError& e) {
     EXPECT_LT(e.residual(), numerically_singular_rcond);
     EXPECT_NE(std::string(e.what()).find("numerically singular"), std::string::npos) << e.what();
+    // and names the cause: the thin rows admit the downstream mode (sawtooth_mode.hpp)
+    EXPECT_NE(std::string(e.what()).find("downstream sawtooth mode"), std::string::npos) << e.what();
   }
 }
 
