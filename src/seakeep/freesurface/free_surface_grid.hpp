@@ -91,8 +91,11 @@ struct GridOptions {
   /// width, so that the spacing is <= h at every station). The short diverging waves of a
   /// surface-piercing hull are made at the waterline (docs/validation.md, thin ships). 1 keeps
   /// the uniform rows. In [1, 16]. For studies only, not a case-file key: with the shifted
-  /// collocation the thin rows can make the steady system nearly singular (measured: Michell's
-  /// sheet at Fr 0.2 and 30 panels/L with 2, at Fr 0.3 with 2.5 and more; values off by 10^4).
+  /// collocation the thin rows admit the downstream sawtooth mode unless U^2 / (g h) exceeds
+  /// F*(a / b), 2.9 for rows h / 2 wide and 50 for h / 4 (resistance/sawtooth_mode.hpp; measured:
+  /// Michell's sheet at Fr 0.2 and 30 panels/L with 2, at Fr 0.3 with 2.5 and more, values off by
+  /// 10^4; the steady solvers now refuse such systems). Rows h / 2 wide (r = 2, graded) were regular
+  /// from U^2 / (g h) = 1.9 in every case measured (30 to 140 panels/L).
   double waterline_refinement = 1.0;
 };
 

@@ -12,6 +12,7 @@
 #include "seakeep/influence/influence_blocks.hpp"
 #include "seakeep/linalg/gmres.hpp"
 #include "seakeep/linalg/preconditioners.hpp"
+#include "seakeep/resistance/sawtooth_mode.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -457,27 +458,39 @@ RankineSolver::MatrixXc RankineSolver::sources(const Parity& p, double omega, co
 RankineSolver::MatrixXc RankineSolver::solve_system(const Parity& p, SurfaceCondition condition, double omega,
                                                     const Eigen::VectorXd& nu, const MatrixXc& rhs,
                                                     PhaseTimings& timings, LinearSolveReport& report) const {
-  auto t0 = Clock::now();
-  if (compressed_) {
-    const auto coefficient = surface_coefficients(condition, omega, nu);
+  try {
+    auto t0 = Clock::now();
+    if (compressed_) {
+      const auto coefficient = surface_coefficients(condition, omega, nu);
+      timings.assembly += seconds_since(t0);
+      return solve_compressed(p, coefficient, rhs, timings, report);
+    }
+    MatrixXc a = system(p, condition, omega, nu);
     timings.assembly += seconds_since(t0);
-    return solve_compressed(p, coefficient, rhs, timings, report);
+    t0 = Clock::now();
+    const DenseLu<Complex> lu(std::move(a));
+    {
+      std::ostringstream what;
+      what << "the Rankine system at omega = " << omega << " rad/s (" << lu.size() << " unknowns)";
+      require_regular(lu, what.str());
+    }
+    timings.factorization += seconds_since(t0);
+    t0 = Clock::now();
+    MatrixXc sigma = lu.solve(rhs);
+    timings.solves += seconds_since(t0);
+    report = {};
+    return sigma;
+  } catch (const ConvergenceError& failure) {
+    // A singular or non-converging system at forward speed: name the downstream sawtooth mode when
+    // the grid admits it in the steady limit (resistance/sawtooth_mode.hpp); the rows at omega > 0
+    // differ from the steady ones, so it is the likely cause, not a proof.
+    if (collocation_shift_ == 0.0 || flow_.speed <= 0.0) throw;
+    const auto margin = resistance::worst_sawtooth_margin(surface_mesh_, flow_.speed, env_.g);
+    if (margin.ratio() >= 1.0) throw;
+    throw ConvergenceError(std::string(failure.what()) + "; likely cause: " +
+                               resistance::describe_sawtooth_mode(margin, flow_.speed, env_.g),
+                           failure.iterations(), failure.residual());
   }
-  MatrixXc a = system(p, condition, omega, nu);
-  timings.assembly += seconds_since(t0);
-  t0 = Clock::now();
-  const DenseLu<Complex> lu(std::move(a));
-  {
-    std::ostringstream what;
-    what << "the Rankine system at omega = " << omega << " rad/s (" << lu.size() << " unknowns)";
-    require_regular(lu, what.str());
-  }
-  timings.factorization += seconds_since(t0);
-  t0 = Clock::now();
-  MatrixXc sigma = lu.solve(rhs);
-  timings.solves += seconds_since(t0);
-  report = {};
-  return sigma;
 }
 
 std::array<RankineSolver::MatrixXc, 2> RankineSolver::wave_forcing(double omega,

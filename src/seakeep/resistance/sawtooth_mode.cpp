@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <vector>
 
 namespace seakeep::resistance {
@@ -57,6 +58,10 @@ double sawtooth_threshold(double aspect) {
 }
 
 SawtoothMargin worst_sawtooth_margin(const freesurface::FreeSurfaceGrid& grid, double speed, double g) {
+  return worst_sawtooth_margin(grid.mesh(), speed, g);
+}
+
+SawtoothMargin worst_sawtooth_margin(const mesh::PanelMesh& surface, double speed, double g) {
   SEAKEEP_REQUIRE(speed > 0.0 && g > 0.0, "sawtooth margin needs U > 0 and g > 0, got " << speed << " m/s, " << g);
   static const std::vector<double> table = [] {
     std::vector<double> t;
@@ -72,7 +77,7 @@ SawtoothMargin worst_sawtooth_margin(const freesurface::FreeSurfaceGrid& grid, d
   };
   SawtoothMargin worst;
   double worst_ratio = std::numeric_limits<double>::infinity();
-  const auto& panels = grid.mesh().panels();
+  const auto& panels = surface.panels();
   for (std::size_t p = 0; p < panels.size(); ++p) {
     // Grid panels are (x0, y0(x0)), (x1, y0(x1)), (x1, y1(x1)), (x0, y1(x0)), counter-clockwise.
     const auto& panel = panels[p];
@@ -86,6 +91,16 @@ SawtoothMargin worst_sawtooth_margin(const freesurface::FreeSurfaceGrid& grid, d
     }
   }
   return worst;
+}
+
+std::string describe_sawtooth_mode(const SawtoothMargin& margin, double speed, double g) {
+  std::ostringstream message;
+  message << "the grid admits the shifted collocation's downstream sawtooth mode (resistance/sawtooth_mode.hpp): "
+          << "free-surface panel " << margin.panel << " (" << margin.streamwise_length << " m streamwise, "
+          << margin.width << " m across) has U^2 / (g a) = " << margin.froude << " below the threshold F*(a / b) = "
+          << margin.threshold << "; make the streamwise spacing smaller than U^2 / (g F*) = "
+          << speed * speed / (g * margin.threshold) << " m, or the rows wider";
+  return message.str();
 }
 
 }  // namespace seakeep::resistance

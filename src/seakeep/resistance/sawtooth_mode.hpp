@@ -24,6 +24,7 @@
 #include "seakeep/freesurface/free_surface_grid.hpp"
 
 #include <cstddef>
+#include <string>
 
 namespace seakeep::resistance {
 
@@ -53,5 +54,12 @@ struct SawtoothMargin {
 /// (about 0.1 s), so it is meant for diagnosing a singular system, not for every solve.
 /// @throws InputError for U or g not > 0.
 [[nodiscard]] SawtoothMargin worst_sawtooth_margin(const freesurface::FreeSurfaceGrid& grid, double speed, double g);
+/// The same on the panels of a FreeSurfaceGrid (FreeSurfaceGrid::mesh(), its corner order), for
+/// solvers that keep the mesh only.
+[[nodiscard]] SawtoothMargin worst_sawtooth_margin(const mesh::PanelMesh& surface, double speed, double g);
+
+/// The clause a singular-system error appends when margin.ratio() < 1 ("the grid admits ..."):
+/// the panel, its U^2 / (g a) and F*, and the streamwise spacing that would clear it.
+[[nodiscard]] std::string describe_sawtooth_mode(const SawtoothMargin& margin, double speed, double g);
 
 }  // namespace seakeep::resistance

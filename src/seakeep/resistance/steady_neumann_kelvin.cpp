@@ -154,13 +154,8 @@ SteadySolution solve_steady_neumann_kelvin(const mesh::PanelMesh& hull, const fr
       // Name the cause when it is the shifted collocation's downstream mode (sawtooth_mode.hpp).
       const SawtoothMargin m = worst_sawtooth_margin(grid, speed, environment.g);
       if (m.ratio() >= 1.0) throw;
-      std::ostringstream message;
-      message << singular.what() << ". The grid admits the shifted collocation's downstream sawtooth mode: "
-              << "free-surface panel " << m.panel << " (" << m.streamwise_length << " m streamwise, " << m.width
-              << " m across) has U^2 / (g a) = " << m.froude << " below the threshold F*(a / b) = " << m.threshold
-              << "; make the streamwise spacing smaller than U^2 / (g F*) = " << speed * speed / (environment.g * m.threshold)
-              << " m, or the rows wider";
-      throw ConvergenceError(message.str(), singular.iterations(), singular.residual());
+      throw ConvergenceError(std::string(singular.what()) + "; " + describe_sawtooth_mode(m, speed, environment.g),
+                             singular.iterations(), singular.residual());
     }
   }
   t0 = Clock::now();

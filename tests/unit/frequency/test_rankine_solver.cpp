@@ -8,11 +8,13 @@
 #include "seakeep/core/error.hpp"
 #include "seakeep/hull/wigley.hpp"
 #include "seakeep/mesh/hull_meshing.hpp"
+#include "seakeep/resistance/sawtooth_mode.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 namespace seakeep::frequency {
@@ -309,6 +311,30 @@ TEST(RankineSolver, RefusesSamplesOfAnotherGrid) {
   auto samples = neumann_kelvin_samples(s.hull, grid, 1.0);
   samples.surface.pop_back();
   EXPECT_THROW(RankineSolver(s.hull, grid, samples), InputError);
+}
+
+// A singular system at forward speed names the downstream sawtooth mode when the grid admits it
+// (resistance/sawtooth_mode.hpp): here the steady rows (omega = 0) of a uniform grid at 0.7 of the
+// threshold, which resistance/test_sawtooth_mode.cpp shows singular in the steady solver too.
+TEST(RankineSolver, SingularSystemAtSpeedNamesTheSawtoothMode) {
+  const hull::WigleyHull wigley({.name = "standard", .a1 = 0.0, .a2 = 0.0, .alpha = 0.0, .length = 1.0, .beam = 0.005,
+                                 .draft = 1.0 / 16});
+  const mesh::PanelMesh hull = mesh::mesh_half_breadth_hull(wigley, {.panels_length = 20, .panels_girth = 4});
+  const freesurface::FreeSurfaceGrid grid(freesurface::waterline_of(hull),
+                                          {.upstream = 0.3, .downstream = 0.5, .side = 0.4, .panels_per_length = 30});
+  const Environment env;
+  const double speed = std::sqrt(0.7 / resistance::worst_sawtooth_margin(grid, 1.0, env.g).ratio());
+  const RankineSolver solver(hull, grid, speed, env, Eigen::Vector3d::Zero(), ForceForm::pressure, {},
+                             HullCollocation::centroid, {.kind = LinearSolverKind::dense_lu});
+  try {
+    (void)solver.steady_forces();
+    ADD_FAILURE() << "solved the steady rows at 0.7 of the sawtooth threshold";
+  } catch (const ConvergenceError& e) {
+    EXPECT_NE(std::string(e.what()).find("numerically singular"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("likely cause: the grid admits the shifted collocation's downstream sawtooth mode"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
