@@ -95,7 +95,7 @@ struct GridOptions {
   /// F*(a / b), 2.9 for rows h / 2 wide and 50 for h / 4 (resistance/sawtooth_mode.hpp; measured:
   /// Michell's sheet at Fr 0.2 and 30 panels/L with 2, at Fr 0.3 with 2.5 and more, values off by
   /// 10^4; the steady solvers now refuse such systems). Rows h / 2 wide (r = 2, graded) were regular
-  /// from U^2 / (g h) = 1.9 in every case measured (30 to 140 panels/L).
+  /// from U^2 / (g h) = 1.9 in every case measured (30 to 200 panels/L).
   double waterline_refinement = 1.0;
 };
 

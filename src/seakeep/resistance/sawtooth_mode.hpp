@@ -45,13 +45,13 @@ struct SawtoothMargin {
   double width = 0.0;              ///< b, the mean of its two transverse sides [m]
   double froude = 0.0;             ///< U^2 / (g a) [-]
   double threshold = 0.0;          ///< F*(a / b), the aspect clamped to the accepted range [-]
-  /// froude / threshold: below 1 the grid admits the mode (on a uniform grid; graded rows, whose
-  /// thin rows are few, tolerate somewhat less).
+  /// froude / threshold: below 1 a uniform grid admits the mode. For graded rows, whose thin rows
+  /// are few, it is conservative: singular at up to 0.36, some regular from 0.26 (docs/validation.md).
   [[nodiscard]] double ratio() const { return froude / threshold; }
 };
 
 /// The panel of `grid` with the least U^2 / (g a) over F*(a / b). Tabulates F* on first use
-/// (about 0.1 s), so it is meant for diagnosing a singular system, not for every solve.
+/// (27 lattice sums), so it is meant for diagnosing a singular system, not for every solve.
 /// @throws InputError for U or g not > 0.
 [[nodiscard]] SawtoothMargin worst_sawtooth_margin(const freesurface::FreeSurfaceGrid& grid, double speed, double g);
 /// The same on the panels of a FreeSurfaceGrid (FreeSurfaceGrid::mesh(), its corner order), for
