@@ -485,11 +485,10 @@ RankineSolver::MatrixXc RankineSolver::solve_system(const Parity& p, SurfaceCond
     // the grid admits it in the steady limit (resistance/sawtooth_mode.hpp); the rows at omega > 0
     // differ from the steady ones, so it is the likely cause, not a proof.
     if (collocation_shift_ == 0.0 || flow_.speed <= 0.0) throw;
-    const auto margin = resistance::worst_sawtooth_margin(surface_mesh_, flow_.speed, env_.g);
-    if (margin.ratio() >= 1.0) throw;
-    throw ConvergenceError(std::string(failure.what()) + "; likely cause: " +
-                               resistance::describe_sawtooth_mode(margin, flow_.speed, env_.g),
-                           failure.iterations(), failure.residual());
+    const std::string cause = resistance::sawtooth_mode_cause(surface_mesh_, flow_.speed, env_.g);
+    if (cause.empty()) throw;
+    throw ConvergenceError(std::string(failure.what()) + "; likely cause: " + cause, failure.iterations(),
+                           failure.residual());
   }
 }
 

@@ -93,7 +93,9 @@ SawtoothMargin worst_sawtooth_margin(const mesh::PanelMesh& surface, double spee
   return worst;
 }
 
-std::string describe_sawtooth_mode(const SawtoothMargin& margin, double speed, double g) {
+std::string sawtooth_mode_cause(const mesh::PanelMesh& surface, double speed, double g) {
+  const SawtoothMargin margin = worst_sawtooth_margin(surface, speed, g);
+  if (margin.ratio() >= 1.0) return {};
   std::ostringstream message;
   message << "the grid admits the shifted collocation's downstream sawtooth mode (resistance/sawtooth_mode.hpp): "
           << "free-surface panel " << margin.panel << " (" << margin.streamwise_length << " m streamwise, "

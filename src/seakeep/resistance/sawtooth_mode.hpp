@@ -58,8 +58,9 @@ struct SawtoothMargin {
 /// solvers that keep the mesh only.
 [[nodiscard]] SawtoothMargin worst_sawtooth_margin(const mesh::PanelMesh& surface, double speed, double g);
 
-/// The clause a singular-system error appends when margin.ratio() < 1 ("the grid admits ..."):
-/// the panel, its U^2 / (g a) and F*, and the streamwise spacing that would clear it.
-[[nodiscard]] std::string describe_sawtooth_mode(const SawtoothMargin& margin, double speed, double g);
+/// The clause a singular-system error appends when the grid admits the mode ("the grid admits
+/// ...": the panel, its U^2 / (g a) and F*, and the streamwise spacing that would clear it), or
+/// empty when worst_sawtooth_margin(surface, speed, g).ratio() >= 1.
+[[nodiscard]] std::string sawtooth_mode_cause(const mesh::PanelMesh& surface, double speed, double g);
 
 }  // namespace seakeep::resistance

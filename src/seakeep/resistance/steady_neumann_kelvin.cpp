@@ -152,10 +152,9 @@ SteadySolution solve_steady_neumann_kelvin(const mesh::PanelMesh& hull, const fr
       require_regular(lu, what.str());
     } catch (const ConvergenceError& singular) {
       // Name the cause when it is the shifted collocation's downstream mode (sawtooth_mode.hpp).
-      const SawtoothMargin m = worst_sawtooth_margin(grid, speed, environment.g);
-      if (m.ratio() >= 1.0) throw;
-      throw ConvergenceError(std::string(singular.what()) + "; " + describe_sawtooth_mode(m, speed, environment.g),
-                             singular.iterations(), singular.residual());
+      const std::string cause = sawtooth_mode_cause(grid.mesh(), speed, environment.g);
+      if (cause.empty()) throw;
+      throw ConvergenceError(std::string(singular.what()) + "; " + cause, singular.iterations(), singular.residual());
     }
   }
   t0 = Clock::now();
