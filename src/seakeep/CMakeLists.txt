@@ -30,7 +30,7 @@ seakeep_module(spectra DEPS seakeep_core seakeep_results)
 seakeep_module(strip DEPS seakeep_core seakeep_hull seakeep_mesh seakeep_hydrostatics seakeep_results)
 seakeep_module(io DEPS seakeep_core seakeep_hull seakeep_mesh seakeep_hydrostatics seakeep_influence
                seakeep_baseflow seakeep_freesurface seakeep_results seakeep_frequency seakeep_motions seakeep_spectra
-               seakeep_strip seakeep_timedomain
+               seakeep_strip seakeep_timedomain seakeep_resistance
                EXTERNAL tomlplusplus::tomlplusplus netCDF::netcdf)
 if(SEAKEEP_WITH_OPENMP)
   target_link_libraries(seakeep_core PUBLIC OpenMP::OpenMP_CXX)

@@ -4,7 +4,7 @@
 // Rankine sweeps as work units (docs/running-large-sweeps.md): `mpirun -n 2` writes the same
 // files as one process, --resume recomputes only the units missing from checkpoint/ (after
 // deleting some, and after a real SIGKILL), and a failed unit is reported while the others'
-// results are kept. Case: tests/data/cases/rankine_sweep_small.toml (18 units, seconds).
+// results are kept. Case: tests/data/cases/rankine_sweep_small.toml (20 units, seconds).
 
 #include "cli_process.hpp"
 
@@ -95,7 +95,7 @@ std::vector<fs::path> checkpoints(const fs::path& dir) {
   return files;
 }
 
-constexpr std::size_t n_units = 18;  // 2 speeds x (6 encounter frequencies + 2 radiation + 1 pattern)
+constexpr std::size_t n_units = 20;  // 2 speeds x (6 encounter frequencies + 2 radiation + 1 pattern + 1 steady)
 
 // The reference: one process, one thread (a folder per test: ctest may run them in parallel).
 const fs::path& reference() {
@@ -112,7 +112,7 @@ TEST(Sweep, OneProcessCheckpointsEveryUnit) {
   EXPECT_EQ(checkpoints(reference()).size(), n_units);
   const std::string json = file_text(reference() / "run.json");
   EXPECT_NE(json.find("\"sweep\""), std::string::npos);
-  EXPECT_NE(json.find("\"work_units\" : 18"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"work_units\" : 20"), std::string::npos) << json;
   EXPECT_NE(json.find("\"processes\" : 1"), std::string::npos);
 }
 
@@ -149,9 +149,9 @@ TEST(Sweep, ResumeRecomputesOnlyTheDeletedUnits) {
   fs::remove(out / "run.json");
   const Result r = shell(run_command(out, " --resume"));
   ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("resume: 9 of 18 work units reused"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("resume: 10 of 20 work units reused"), std::string::npos) << r.output;
   expect_same_files(reference(), out);
-  EXPECT_NE(file_text(out / "run.json").find("\"reused_from_checkpoints\" : 9"), std::string::npos);
+  EXPECT_NE(file_text(out / "run.json").find("\"reused_from_checkpoints\" : 10"), std::string::npos);
 
   // Without --resume every unit is computed again; a stale checkpoint is not taken.
   const Result again = shell(run_command(out));
@@ -172,7 +172,7 @@ TEST(Sweep, ResumeRejectsCheckpointsOfAnotherCase) {
   const Result r = shell(std::string(SEAKEEP_EXE) + " run " + quoted(edited) + " --output " + quoted(out) +
                          " --threads 1 --resume");
   ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("resume: 0 of 18 work units reused"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("resume: 0 of 20 work units reused"), std::string::npos) << r.output;
 }
 
 TEST(Sweep, KilledRunResumesToTheSameFiles) {
@@ -205,7 +205,7 @@ TEST(Sweep, KilledRunResumesToTheSameFiles) {
   EXPECT_FALSE(fs::exists(out / "radiation.csv") && killed && at_kill < n_units);
   const Result r = shell(run_command(out, " --resume"));
   ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_TRUE(std::regex_search(r.output, std::regex("resume: " + std::to_string(at_kill) + " of 18 work units reused")))
+  EXPECT_TRUE(std::regex_search(r.output, std::regex("resume: " + std::to_string(at_kill) + " of 20 work units reused")))
       << r.output;
   expect_same_files(reference(), out);
 }
@@ -224,7 +224,7 @@ TEST(Sweep, FailedUnitIsReportedAndTheOthersAreWritten) {
   last = last.substr(last.find_last_of('\n') + 1);
   EXPECT_EQ(last.rfind("seakeep: error: ", 0), 0u) << last;
   EXPECT_NE(last.find("1 work unit(s) failed"), std::string::npos) << last;
-  // The other 17 units are checkpointed; speed 2 (Fr 0.5) is complete and written, speed 1 not.
+  // The other 19 units are checkpointed; speed 2 (Fr 0.5) is complete and written, speed 1 not.
   EXPECT_EQ(checkpoints(out).size(), n_units - 1);
   for (const char* f : {"hydrostatics.csv", "run.json", "radiation.csv", "motions.csv", "wave_pattern_Fr0.400_w4.00.csv",
                         "wave_pattern_Fr0.500_w4.00.csv"})
@@ -238,7 +238,7 @@ TEST(Sweep, FailedUnitIsReportedAndTheOthersAreWritten) {
   // Resumed without the fault: only the failed unit is computed, and the files are complete.
   const Result resumed = shell(run_command(out, " --resume"));
   ASSERT_EQ(resumed.status, 0) << resumed.output;
-  EXPECT_NE(resumed.output.find("resume: 17 of 18 work units reused"), std::string::npos) << resumed.output;
+  EXPECT_NE(resumed.output.find("resume: 19 of 20 work units reused"), std::string::npos) << resumed.output;
   expect_same_files(reference(), out);
 }
 

@@ -319,6 +319,7 @@ Case parse_case(std::string_view text, const std::string& name, const std::files
                " (a fractional shift leaves an error in phi_xx that mesh refinement does not remove)");
   fs.min_panels_per_wavelength = r.number_or("free_surface", "min_panels_per_wavelength", fs.min_panels_per_wavelength);
   fs.wave_pattern_omega_nd = r.list("free_surface", "wave_pattern_omega_nd");
+  fs.steady_resistance = r.boolean("free_surface", "steady_resistance").value_or(fs.steady_resistance);
   fs.radiation_condition = r.string("free_surface", "radiation_condition").value_or(fs.radiation_condition);
   fs.beach_width = r.number_or("free_surface", "beach_width", fs.beach_width);
   fs.beach_strength = r.number_or("free_surface", "beach_strength", fs.beach_strength);

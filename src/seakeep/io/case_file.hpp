@@ -52,6 +52,7 @@ struct FreeSurfaceInput {
   std::string beach_derivatives = "sheet";   ///< sheet, differences (frequency::SurfaceDerivative)
   double growth = 1.1;                       ///< outer panel growth of the beach grids [-]
   std::vector<double> wave_pattern_omega_nd;  ///< [-]
+  bool steady_resistance = true;  ///< the steady Neumann-Kelvin wave resistance per speed (steady_resistance.csv)
   /// Which of upstream, downstream, side the case gave: the time domain widens the others.
   bool upstream_given = false, downstream_given = false, side_given = false;
 };

@@ -20,6 +20,7 @@ const char* kind_name(RankineUnitKind k) {
     case RankineUnitKind::wave: return "wave";
     case RankineUnitKind::radiation: return "radiation";
     case RankineUnitKind::pattern: return "pattern";
+    case RankineUnitKind::steady: return "steady";
   }
   return "?";
 }
@@ -49,6 +50,8 @@ SweepUnit sweep_unit(const Case& c, const RankineUnit& u, double cost) {
          << (u.waves.size() == 1 ? "" : "s");
   else if (u.kind == RankineUnitKind::radiation)
     name << "radiation frequency " << format_double(u.omega) << " rad/s";
+  else if (u.kind == RankineUnitKind::steady)
+    name << "steady wave resistance";
   else
     name << "wave pattern at omega sqrt(L/g) = " << format_double(u.omega_nd) << " (omega = " << format_double(u.omega)
          << " rad/s)";
@@ -68,6 +71,15 @@ std::string to_payload(const RankineUnitResult& u) {
   for (const auto& l : r.linear_solves) w.add(static_cast<std::size_t>(l.iterations)).add(l.residual).add(l.preconditioner_seconds);
   w.add(u.build_seconds).add(u.fs_panels).add(static_cast<std::size_t>(u.compressed)).add(u.influence_bytes).add(u.files.size());
   for (const auto& [name, text] : u.files) w.add_text(name).add_text(text);
+  w.add(static_cast<std::size_t>(u.steady.has_value()));
+  if (u.steady) {
+    const frequency::SteadyForces& f = *u.steady;
+    w.add(f.wave_resistance).add(f.resistance_parts.linear).add(f.resistance_parts.quadratic);
+    w.add(f.resistance_parts.waterline).add(f.sinkage_force).add(f.trim_moment);
+    w.add(static_cast<std::size_t>(f.report.iterations)).add(f.report.residual).add(f.report.preconditioner_seconds);
+    w.add(f.timings.assembly).add(f.timings.factorization).add(f.timings.solves).add(f.timings.forces);
+  }
+  w.add_text(u.steady_failure);
   return w.str();
 }
 
@@ -102,6 +114,23 @@ RankineUnitResult from_payload(const std::string& payload) {
     name = r.text();
     text = r.text();
   }
+  if (r.count() != 0) {
+    frequency::SteadyForces& steady = u.steady.emplace();
+    steady.wave_resistance = r.number();
+    steady.resistance_parts.linear = r.number();
+    steady.resistance_parts.quadratic = r.number();
+    steady.resistance_parts.waterline = r.number();
+    steady.sinkage_force = r.number();
+    steady.trim_moment = r.number();
+    steady.report.iterations = static_cast<int>(r.count());
+    steady.report.residual = r.number();
+    steady.report.preconditioner_seconds = r.number();
+    steady.timings.assembly = r.number();
+    steady.timings.factorization = r.number();
+    steady.timings.solves = r.number();
+    steady.timings.forces = r.number();
+  }
+  u.steady_failure = r.text();
   SEAKEEP_REQUIRE(r.at_end(), "Rankine work unit payload has trailing bytes");
   return u;
 }

@@ -4,7 +4,8 @@
 /// @file
 /// The work units of a Rankine sweep (io/sweep.hpp) and their payloads: one encounter frequency
 /// of one speed with every wave (heading) that meets the ship at it, one radiation frequency
-/// (run.omega / omega_nd), or one wave pattern (free_surface.wave_pattern_omega_nd). Payloads hold
+/// (run.omega / omega_nd), one wave pattern (free_surface.wave_pattern_omega_nd), or the steady
+/// wave resistance of a speed (free_surface.steady_resistance). Payloads hold
 /// the results bit-exactly (hexadecimal floating point), so that files assembled from them, on
 /// any number of processes or after --resume, are the same bytes as one uninterrupted run.
 
@@ -16,13 +17,14 @@
 #include "seakeep/io/sweep.hpp"
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace seakeep::io {
 
-enum class RankineUnitKind { wave, radiation, pattern };
+enum class RankineUnitKind { wave, radiation, pattern, steady };
 
 struct RankineUnit {
   std::size_t speed = 0;  ///< index into the run's speeds
@@ -42,6 +44,10 @@ struct RankineUnitResult {
   bool compressed = false;           ///< the solver took the compressed path
   std::size_t influence_bytes = 0;   ///< memory of its influence blocks
   std::vector<std::pair<std::string, std::string>> files;
+  /// steady: the steady forces, or (steady_failure) why the steady system could not be solved. A
+  /// steady unit does not fail the sweep: the speed's other outputs do not depend on it.
+  std::optional<frequency::SteadyForces> steady;
+  std::string steady_failure;
 };
 
 /// The unit as the sweep sees it: a name for messages (the case file, speed, kind and omega), an

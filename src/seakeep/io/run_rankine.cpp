@@ -11,9 +11,12 @@
 #include "seakeep/frequency/rankine_solver.hpp"
 #include "seakeep/io/output_file.hpp"
 #include "seakeep/io/rankine_units.hpp"
+#include "seakeep/io/steady_resistance_table.hpp"
 #include "seakeep/io/sweep.hpp"
 #include "seakeep/io/wave_pattern.hpp"
 #include "seakeep/io/wave_response_outputs.hpp"
+#include "seakeep/resistance/michell_integral.hpp"
+#include "seakeep/resistance/sawtooth_mode.hpp"
 #include "seakeep/results/wave_grid.hpp"
 
 #include <algorithm>
@@ -277,6 +280,97 @@ RankineUnitResult wave_pattern(const RankineSetup& s, SpeedSolvers& solvers, con
   return out;
 }
 
+// Why the steady problem of speed U is not solved on the case's grid, or empty. Below the sawtooth
+// mode's threshold the system is singular, or so nearly that the LU's condition test may pass a
+// meaningless solution (examples/wigley3.toml at Fr 0.2, margin 0.73: R_w = -1.2e4 N).
+std::string steady_refusal(const RankineSetup& s, double speed) {
+  return resistance::sawtooth_mode_cause(s.grid->mesh(), speed, s.g());
+}
+
+// The steady wave resistance of a speed: the Neumann-Kelvin problem, one more solve with the
+// speed's solver, or with a Neumann-Kelvin solver of its own under the double-body linearization
+// (whose steady problem is not implemented). A singular system (the shifted collocation's sawtooth
+// mode on a coarse grid at a low speed, say) is recorded, not thrown, so that the speed's
+// coefficients, which do not need it, are kept.
+RankineUnitResult steady_unit(const RankineSetup& s, const frequency::RankineSolver& solver) {
+  RankineUnitResult out;
+  out.steady_failure = steady_refusal(s, solver.speed());
+  if (out.steady_failure.empty()) try {
+    out.steady = solver.steady_forces();
+    out.result.timings = out.steady->timings;
+    out.result.linear_solves[0] = out.steady->report;
+  } catch (const ConvergenceError& e) {
+    out.steady_failure = e.what();
+  }
+  out.fs_panels = s.grid->n_panels();
+  out.compressed = solver.linear_solver() == frequency::LinearSolverKind::compressed;
+  out.influence_bytes = solver.influence_bytes();
+  return out;
+}
+
+RankineUnitResult double_body_steady_unit(const RankineSetup& s, const RestoringAtSpeed& sp, const SpeedCondition& condition,
+                                          std::ostream& log) {
+  RankineUnitResult refused;
+  refused.steady_failure = steady_refusal(s, sp.speed);
+  if (!refused.steady_failure.empty()) return refused;
+  const frequency::RankineSolver nk(s.p.hull.mesh, *s.grid, frequency::neumann_kelvin_samples(s.p.hull.mesh, *s.grid, sp.speed),
+                                    s.c.environment, frequency::Vec3::Zero(), frequency::ForceForm::pressure,
+                                    condition.condition, frequency::HullCollocation::centroid,
+                                    linear_solver_options(s.c.solver));
+  log << "seakeep: rankine: Fr " << sp.froude << ": the steady problem's Neumann-Kelvin solver built in "
+      << nk.build_seconds() << " s\n";
+  RankineUnitResult out = steady_unit(s, nk);
+  out.build_seconds = nk.build_seconds();
+  return out;
+}
+
+// The steady rows of the speeds whose steady unit ran (Michell's R beside them where the hull has
+// a half-breadth form), their run.json entries, and a warning per unsolved one.
+std::vector<SteadyResistanceRow> steady_rows(const RankineSetup& s, const std::vector<const RankineUnitResult*>& results,
+                                             const std::vector<const RestoringAtSpeed*>& speeds, SolverStage& stage,
+                                             toml::array& report, std::ostream& log) {
+  std::vector<SteadyResistanceRow> rows;
+  const double rho = s.c.environment.rho, area = s.p.hydrostatics.wetted_area;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const RankineUnitResult& r = *results[i];
+    const RestoringAtSpeed& sp = *speeds[i];
+    if (!r.steady) {
+      const std::string line = "rankine at Fr " + format_double(sp.froude) +
+                               ": the steady wave resistance was not solved (steady_resistance.csv has no row): " +
+                               r.steady_failure;
+      log << "seakeep: warning: " << line << "\n";
+      stage.warnings.push_back(line);
+      report.push_back(toml::table{{"froude", sp.froude}, {"speed", sp.speed}, {"failure", r.steady_failure}});
+      continue;
+    }
+    SteadyResistanceRow row{sp.froude, sp.speed, *r.steady, std::nullopt};
+    if (s.p.hull.form) row.michell = resistance::MichellIntegral(*s.p.hull.form, sp.speed, s.g()).resistance(rho).resistance;
+    const auto cw = [&](double x) { return x / (0.5 * rho * sp.speed * sp.speed * area); };
+    const double complete = row.forces.resistance_parts.complete();
+    log << "seakeep: rankine: Fr " << sp.froude << ": steady wave resistance R_w = " << row.forces.wave_resistance
+        << " N (cw = " << cw(row.forces.wave_resistance) << "), with the exact Bernoulli pressure " << complete
+        << " N (cw = " << cw(complete) << ")";
+    if (row.michell) log << "; Michell's thin-ship integral " << *row.michell << " N (cw = " << cw(*row.michell) << ")";
+    log << "\n";
+    toml::table t{{"froude", sp.froude},
+                  {"speed", sp.speed},
+                  {"wave_resistance", row.forces.wave_resistance},
+                  {"cw", cw(row.forces.wave_resistance)},
+                  {"wave_resistance_exact_bernoulli", complete},
+                  {"sinkage_force", row.forces.sinkage_force},
+                  {"trim_moment", row.forces.trim_moment},
+                  {"gmres_iterations", static_cast<int64_t>(row.forces.report.iterations)},
+                  {"timings_s", toml::table{{"assembly", row.forces.timings.assembly},
+                                            {"factorization", row.forces.timings.factorization},
+                                            {"solves", row.forces.timings.solves},
+                                            {"forces", row.forces.timings.forces}}}};
+    if (row.michell) t.insert("michell_resistance", *row.michell);
+    report.push_back(std::move(t));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 // What the root logs of a speed before its units run: the radiation condition and, for the
 // shifted collocation, the resolution check and the tau warning.
 void announce_speed(const RankineSetup& s, const RestoringAtSpeed& sp, const SpeedCondition& condition,
@@ -302,10 +396,17 @@ void announce_speed(const RankineSetup& s, const RestoringAtSpeed& sp, const Spe
   }
 }
 
+// Whether speed sp gets a steady unit: at U > 0, with the shifted collocation on the case's grid
+// (the beach's grids are sized per frequency).
+bool has_steady_unit(const RankineSetup& s, const RestoringAtSpeed& sp, const SpeedCondition& condition) {
+  return s.c.free_surface.steady_resistance && sp.speed > 0.0 && !condition.beach() &&
+         s.c.free_surface.collocation_shift == 1.0;
+}
+
 // The work units of one speed, in the order one process solves them: the encounter frequencies
 // of the wave grid exactly as wave_results groups them (a pass that records its calls), the
-// radiation frequencies, the wave patterns.
-std::vector<RankineUnit> speed_units(const RankineSetup& s, const RestoringAtSpeed& sp, std::size_t k) {
+// radiation frequencies, the wave patterns, the steady problem.
+std::vector<RankineUnit> speed_units(const RankineSetup& s, const RestoringAtSpeed& sp, std::size_t k, bool steady) {
   std::vector<RankineUnit> units;
   const results::WaveGrid grid = results::make_wave_grid(sp.speed, s.frequencies.headings, s.frequencies.omega_wave, s.g());
   (void)frequency::wave_results(
@@ -321,6 +422,7 @@ std::vector<RankineUnit> speed_units(const RankineSetup& s, const RestoringAtSpe
   for (const double omega_nd : s.c.free_surface.wave_pattern_omega_nd)
     units.push_back({k, RankineUnitKind::pattern, sp.froude, sp.speed, omega_nd * std::sqrt(s.g() / s.length()),
                      omega_nd, {}});
+  if (steady) units.push_back({k, RankineUnitKind::steady, sp.froude, sp.speed, 0.0, 0.0, {}});
   return units;
 }
 
@@ -469,7 +571,8 @@ toml::table grid_report(const freesurface::FreeSurfaceGrid& grid, const FreeSurf
                      {"largest_panel_side", grid.largest_panel_side()}};
 }
 
-std::vector<std::string> rankine_notes(const RankineSetup& s, const std::vector<SpeedCondition>& conditions) {
+std::vector<std::string> rankine_notes(const RankineSetup& s, const std::vector<SpeedCondition>& conditions,
+                                       const std::vector<RestoringAtSpeed>& speeds) {
   const Case& c = s.c;
   std::ostringstream method;
   method << "Rankine panel method in the frequency domain (" << c.run.linearization << " base flow"
@@ -500,6 +603,27 @@ std::vector<std::string> rankine_notes(const RankineSetup& s, const std::vector<
     notes.emplace_back("freesurface_*.vtp, wave_pattern_*.csv: wave elevation per unit motion (surge..yaw) and the "
                        "scattered wave per unit incident amplitude (diffraction_<beta>deg, incident wave not included); "
                        "waterline.csv: the hull outline for `seakeep plot`");
+  if (c.free_surface.steady_resistance) {
+    std::ostringstream os;
+    std::string without;
+    for (std::size_t k = 0; k < speeds.size(); ++k)
+      if (speeds[k].speed > 0.0 && !has_steady_unit(s, speeds[k], conditions[k]))
+        without += (without.empty() ? "" : ", ") + format_double(speeds[k].froude);
+    bool any = false;
+    for (std::size_t k = 0; k < speeds.size(); ++k) any = any || has_steady_unit(s, speeds[k], conditions[k]);
+    if (any)
+      os << "steady_resistance.csv: the steady Neumann-Kelvin problem (the omega -> 0 limit with the shifted "
+            "collocation) on the case's grid, one more solve per speed: wave resistance from the linear pressure "
+            "rho U phi_x and with the exact Bernoulli pressure, sinkage force and trim moment (hull fixed)"
+         << (s.p.hull.form ? ", and Michell's thin-ship integral of the hull form" : "");
+    if (any && s.double_body)
+      os << "; it is the Neumann-Kelvin problem, with a solver of its own (the double-body steady problem is not "
+            "implemented)";
+    if (!without.empty())
+      os << (any ? "; " : "") << "no steady wave resistance at Fr " << without
+         << " (it needs the shifted collocation, free_surface.collocation_shift = 1, not the beach)";
+    if (any || !without.empty()) notes.push_back(os.str());
+  }
   return notes;
 }
 
@@ -568,17 +692,20 @@ SolverStage run_rankine(const Case& c, const PreparedHull& p, const std::vector<
   // completes; a failed unit leaves its speed out of the coefficient files.
   std::vector<RankineUnit> units;
   std::vector<std::size_t> first_unit;
+  std::size_t n_steady = 0;
   for (std::size_t k = 0; k < speeds.size(); ++k) {
     if (group.is_root()) announce_speed(setup, speeds[k], conditions[k], stage, log);
     first_unit.push_back(units.size());
-    for (auto& u : speed_units(setup, speeds[k], k)) units.push_back(std::move(u));
+    const bool steady = has_steady_unit(setup, speeds[k], conditions[k]);
+    n_steady += steady ? 1 : 0;
+    for (auto& u : speed_units(setup, speeds[k], k, steady)) units.push_back(std::move(u));
   }
   first_unit.push_back(units.size());
   std::vector<SweepUnit> sweep_units;
   for (const auto& u : units)
     sweep_units.push_back(sweep_unit(c, u, unit_cost(setup, u, conditions[u.speed], speeds[u.speed])));
   log << "seakeep: rankine: " << units.size() << " work units (encounter frequencies, radiation frequencies, wave "
-      << "patterns) over " << group.size() << " process" << (group.size() == 1 ? "" : "es") << "\n";
+      << "patterns, steady problems) over " << group.size() << " process" << (group.size() == 1 ? "" : "es") << "\n";
   std::unique_ptr<SpeedSolvers> solvers;  // of one speed at a time: a process takes its units in order
   std::size_t solvers_speed = speeds.size();
   const std::vector<UnitOutcome> outcomes = run_sweep(
@@ -586,6 +713,10 @@ SolverStage run_rankine(const Case& c, const PreparedHull& p, const std::vector<
       [&](std::size_t i) {
         const RankineUnit& u = units[i];
         const RestoringAtSpeed& sp = speeds[u.speed];
+        if (u.kind == RankineUnitKind::steady && setup.double_body != nullptr) {
+          solvers.reset();  // the speed's last unit: free the double body's blocks before building its own
+          return to_payload(double_body_steady_unit(setup, sp, conditions[u.speed], log));
+        }
         double built = 0.0;
         if (!solvers || solvers_speed != u.speed) {  // (a build that threw is tried again by the next unit)
           solvers.reset();
@@ -597,6 +728,8 @@ SolverStage run_rankine(const Case& c, const PreparedHull& p, const std::vector<
         RankineUnitResult r;
         if (u.kind == RankineUnitKind::pattern) {
           r = wave_pattern(setup, *solvers, sp, u.omega_nd);
+        } else if (u.kind == RankineUnitKind::steady) {
+          r = steady_unit(setup, solvers->at(u.omega));
         } else {
           r.result = solvers->at(u.omega).solve(u.omega, u.waves);
           r.result.omega = u.omega;
@@ -629,6 +762,7 @@ SolverStage run_rankine(const Case& c, const PreparedHull& p, const std::vector<
       failed.push_back(toml::table{{"unit", static_cast<int64_t>(i + 1)},
                                    {"kind", u.kind == RankineUnitKind::wave        ? "encounter-frequency"
                                             : u.kind == RankineUnitKind::radiation ? "radiation-frequency"
+                                            : u.kind == RankineUnitKind::steady    ? "steady-resistance"
                                                                                    : "wave-pattern"},
                                    {"froude", u.froude},
                                    {"speed", u.speed_ms},
@@ -640,13 +774,23 @@ SolverStage run_rankine(const Case& c, const PreparedHull& p, const std::vector<
   }
   std::vector<SpeedCoefficients> coefficients;
   toml::array speed_reports, missing_speeds;
+  // The steady units stand apart: the coefficients do not need them.
+  std::vector<const RankineUnitResult*> steady_results;
+  std::vector<const RestoringAtSpeed*> steady_speeds;
   for (std::size_t k = 0; k < speeds.size(); ++k) {
     const RestoringAtSpeed& sp = speeds[k];
-    const std::vector<RankineUnit> defs(units.begin() + static_cast<std::ptrdiff_t>(first_unit[k]),
-                                        units.begin() + static_cast<std::ptrdiff_t>(first_unit[k + 1]));
+    std::vector<RankineUnit> defs;
     std::vector<const RankineUnitResult*> speed_results;
     bool complete = true;
     for (std::size_t i = first_unit[k]; i < first_unit[k + 1]; ++i) {
+      if (units[i].kind == RankineUnitKind::steady) {
+        if (outcomes[i].done) {
+          steady_results.push_back(&results[i]);
+          steady_speeds.push_back(&sp);
+        }
+        continue;
+      }
+      defs.push_back(units[i]);
       speed_results.push_back(&results[i]);
       complete = complete && outcomes[i].done;
       if (outcomes[i].done && units[i].kind == RankineUnitKind::pattern)
@@ -678,6 +822,13 @@ SolverStage run_rankine(const Case& c, const PreparedHull& p, const std::vector<
     stage.sweep.insert("failed_units", failed);
     stage.sweep.insert("speeds_left_out_froude", missing_speeds);
   }
+  toml::array steady_report;
+  if (n_steady > 0) {
+    const auto rows = steady_rows(setup, steady_results, steady_speeds, stage, steady_report, log);
+    write_text_file(dir / "steady_resistance.csv",
+                    steady_resistance_csv(rows, c.environment.rho, p.hydrostatics.wetted_area));
+    stage.files.emplace_back("steady_resistance.csv");
+  }
   if (!c.free_surface.wave_pattern_omega_nd.empty()) {
     write_text_file(dir / "waterline.csv", waterline_csv(setup.waterline));
     stage.files.emplace_back("waterline.csv");
@@ -699,7 +850,7 @@ SolverStage run_rankine(const Case& c, const PreparedHull& p, const std::vector<
     os << "; the completed units are kept in checkpoint/ for --resume";
     failure_note = os.str();
   }
-  stage.notes = rankine_notes(setup, conditions);
+  stage.notes = rankine_notes(setup, conditions, speeds);
   if (!failure_note.empty()) stage.notes.push_back(failure_note);
   const std::size_t n_hull = p.hull.mesh.n_panels();
   stage.details = toml::table{{"linearization", c.run.linearization},
@@ -713,6 +864,7 @@ SolverStage run_rankine(const Case& c, const PreparedHull& p, const std::vector<
     stage.details.insert("grid", grid_report(*setup.grid, c.free_surface));
   }
   if (double_body) stage.details.insert("m_terms", c.run.m_terms);
+  if (n_steady > 0) stage.details.insert("steady_resistance", steady_report);
   timings.insert("rankine", seconds_since(t0));
   return stage;
 }
