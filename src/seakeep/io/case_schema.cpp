@@ -81,8 +81,8 @@ const std::vector<KeySpec>& keys() {
        "(freesurface_Fr*_w*.vtp, wave_pattern_Fr*_w*.csv); none by default"},
       {"free_surface", "steady_resistance", K::boolean, B::any, "true",
        "the steady wave resistance, sinkage force and trim moment at each speed U > 0 from the steady "
-       "Neumann-Kelvin problem on the case's grid (shifted collocation), with Michell's thin-ship integral beside "
-       "it (steady_resistance.csv); Neumann-Kelvin runs only"},
+       "Neumann-Kelvin problem on the case's grid (shifted collocation; under either linearization), with "
+       "Michell's thin-ship integral beside it (steady_resistance.csv)"},
 
       {"run", "method", K::string, B::any, "\"rankine\"", "solver", {"rankine", "strip", "time-domain"}},
       {"run", "linearization", K::string, B::any, "\"double-body\"", "base flow", {"double-body", "neumann-kelvin"}},
