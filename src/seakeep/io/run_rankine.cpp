@@ -605,12 +605,13 @@ std::vector<std::string> rankine_notes(const RankineSetup& s, const std::vector<
                        "waterline.csv: the hull outline for `seakeep plot`");
   if (c.free_surface.steady_resistance) {
     std::ostringstream os;
-    std::string without;
-    for (std::size_t k = 0; k < speeds.size(); ++k)
-      if (speeds[k].speed > 0.0 && !has_steady_unit(s, speeds[k], conditions[k]))
-        without += (without.empty() ? "" : ", ") + format_double(speeds[k].froude);
+    std::string without;  // the speeds U > 0 without one
     bool any = false;
-    for (std::size_t k = 0; k < speeds.size(); ++k) any = any || has_steady_unit(s, speeds[k], conditions[k]);
+    for (std::size_t k = 0; k < speeds.size(); ++k) {
+      const bool has = has_steady_unit(s, speeds[k], conditions[k]);
+      any = any || has;
+      if (speeds[k].speed > 0.0 && !has) without += (without.empty() ? "" : ", ") + format_double(speeds[k].froude);
+    }
     if (any)
       os << "steady_resistance.csv: the steady Neumann-Kelvin problem (the omega -> 0 limit with the shifted "
             "collocation) on the case's grid, one more solve per speed: wave resistance from the linear pressure "
