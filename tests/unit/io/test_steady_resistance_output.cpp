@@ -184,17 +184,16 @@ TEST(SteadyResistanceRun, RowIsTheSteadySolverOnTheSameGridWithMichellBeside) {
 }
 
 // The double-body linearization gets the Neumann-Kelvin steady problem from a solver of its
-// own; a grid below the sawtooth threshold (Fr 0.2 at 20 panels per length, U^2 / (g a) = 0.8
-// against F* = 1.1 for the waterline rows, as in examples/wigley3.toml, whose frequencies solve)
-// gets no row and a warning naming the mode, and the coefficient files are still written.
+// own; a grid below the sawtooth threshold (Fr 0.28 at 10 panels per length: U^2 / (g a) = 0.78
+// against F* = 1.1 for the waterline rows, while the two frequencies solve) gets no row and a
+// warning naming the mode, and the coefficient files are still written.
 TEST(SteadyResistanceRun, GridBelowTheSawtoothThresholdIsReportedNotSolved) {
   const char* tmp = std::getenv("TMPDIR");
   const fs::path dir = fs::path(tmp != nullptr ? tmp : fs::temp_directory_path().string()) / "steady_resistance_refused";
   fs::remove_all(dir);
   std::string text = case_text;
   text.replace(text.find("neumann-kelvin"), 14, "double-body");
-  text.replace(text.find("froude = [0.4]"), 14, "froude = [0.2, 0.4]");
-  text.replace(text.find("panels_per_length = 10"), 22, "panels_per_length = 20");
+  text.replace(text.find("froude = [0.4]"), 14, "froude = [0.28, 0.4]");
   const Case c = parse_case(text, "steady_db.toml", dir);
   std::ostringstream log;
   run_case(c, {.output_dir = dir}, log);
@@ -202,7 +201,7 @@ TEST(SteadyResistanceRun, GridBelowTheSawtoothThresholdIsReportedNotSolved) {
   ASSERT_EQ(rows.size(), 1u) << log.str();
   EXPECT_EQ(rows[0][0], "0.4");
   EXPECT_GT(std::stod(rows[0][2]), 0.0);
-  EXPECT_NE(log.str().find("Fr 0.2: the steady wave resistance was not solved"), std::string::npos) << log.str();
+  EXPECT_NE(log.str().find("Fr 0.28: the steady wave resistance was not solved"), std::string::npos) << log.str();
   EXPECT_NE(log.str().find("sawtooth mode"), std::string::npos) << log.str();
   EXPECT_NE(log.str().find("with a solver of its own"), std::string::npos) << log.str();
   EXPECT_TRUE(fs::exists(dir / "radiation.csv"));
