@@ -4,6 +4,7 @@
 #include "seakeep/resistance/near_field_resistance.hpp"
 
 #include "seakeep/core/error.hpp"
+#include "seakeep/freesurface/free_surface_grid.hpp"
 
 #include <cmath>
 #include <optional>
@@ -26,13 +27,14 @@ bool has_vertex(const mesh::Panel& panel, const Eigen::Vector3d& x, double toler
   return false;
 }
 
-// The panels on the waterline. Tolerances are relative to the panel's size. The search for the
+// The panels on the waterline, by the free-surface grid's own test (freesurface::waterline_of), so
+// that the waterline the grid follows is the one whose strip is counted here. The search for the
 // panel below is over all panels, but only for the waterline's few (O(sqrt N) of N).
 std::vector<WaterlinePanel> waterline_panels(const mesh::PanelMesh& hull) {
   std::vector<WaterlinePanel> out;
   for (std::size_t i = 0; i < hull.n_panels(); ++i) {
     const auto& panel = hull.panel(i);
-    const double tolerance = 1e-9 * std::sqrt(panel.area());
+    const double tolerance = freesurface::on_waterline_fraction * panel.diameter();
     const std::size_t n = panel.n_vertices();
     WaterlinePanel w{i, 0.0, std::nullopt};
     std::size_t first_wet = n;  // the vertex after the waterline edge
