@@ -17,6 +17,7 @@
 #include "seakeep/io/wave_response_outputs.hpp"
 #include "seakeep/resistance/michell_integral.hpp"
 #include "seakeep/resistance/sawtooth_mode.hpp"
+#include "seakeep/resistance/steady_neumann_kelvin.hpp"
 #include "seakeep/results/wave_grid.hpp"
 
 #include <algorithm>
@@ -162,18 +163,23 @@ frequency::LinearSolverOptions linear_solver_options(const SolverInput& in) {
   return o;
 }
 
-frequency::BaseFlowSamples samples_at(const RankineSetup& s, const freesurface::FreeSurfaceGrid& grid, double speed) {
-  if (s.double_body != nullptr && speed > 0.0)
+// The base flow of the case's linearization, or the uniform stream when neumann_kelvin (the steady
+// problem's, under either linearization).
+frequency::BaseFlowSamples samples_at(const RankineSetup& s, const freesurface::FreeSurfaceGrid& grid, double speed,
+                                      bool neumann_kelvin) {
+  if (s.double_body != nullptr && speed > 0.0 && !neumann_kelvin)
     return frequency::double_body_samples(*s.double_body, grid, speed, m_term_method(s.c.run.m_terms));
   return frequency::neumann_kelvin_samples(s.p.hull.mesh, grid, speed);
 }
 
 // The solvers of one speed: one on the case's grid (shifted collocation), or one per encounter
-// frequency on a grid sized by its wavelengths (beach), built when first asked for.
+// frequency on a grid sized by its wavelengths (beach), built when first asked for; about the
+// uniform stream whatever the linearization when neumann_kelvin (the steady problem).
 class SpeedSolvers {
  public:
-  SpeedSolvers(const RankineSetup& s, const RestoringAtSpeed& sp, SpeedCondition condition, std::ostream& log)
-      : s_(s), sp_(sp), condition_(std::move(condition)), log_(log) {
+  SpeedSolvers(const RankineSetup& s, const RestoringAtSpeed& sp, SpeedCondition condition, std::ostream& log,
+               bool neumann_kelvin = false)
+      : s_(s), sp_(sp), condition_(std::move(condition)), log_(log), neumann_kelvin_(neumann_kelvin) {
     if (!condition_.beach()) build(*s_.grid);
   }
 
@@ -201,7 +207,7 @@ class SpeedSolvers {
 
  private:
   void build(const freesurface::FreeSurfaceGrid& grid) {
-    solver_.emplace(s_.p.hull.mesh, grid, samples_at(s_, grid, sp_.speed), s_.c.environment, frequency::Vec3::Zero(),
+    solver_.emplace(s_.p.hull.mesh, grid, samples_at(s_, grid, sp_.speed, neumann_kelvin_), s_.c.environment, frequency::Vec3::Zero(),
                     frequency::ForceForm::pressure, condition_.condition, frequency::HullCollocation::centroid,
                     linear_solver_options(s_.c.solver));
     build_seconds += solver_->build_seconds();
@@ -211,6 +217,7 @@ class SpeedSolvers {
       log_ << "seakeep: rankine: " << solver_->n_hull() << " hull + " << solver_->n_free_surface()
            << " free-surface panels = " << solver_->n_unknowns() << " unknowns per parity"
            << (condition_.beach() ? " at the first frequency (a grid per frequency, sized by its wavelengths)" : "")
+           << (neumann_kelvin_ && s_.double_body != nullptr ? " (Neumann-Kelvin, for the steady problem)" : "")
            << "; influence blocks built in " << solver_->build_seconds() << " s ("
            << (solver_->linear_solver() == frequency::LinearSolverKind::compressed ? "compressed, " : "dense, ")
            << solver_->influence_bytes() / 1e6 << " MB)\n";
@@ -222,6 +229,7 @@ class SpeedSolvers {
   const RestoringAtSpeed& sp_;
   SpeedCondition condition_;
   std::ostream& log_;
+  bool neumann_kelvin_;
   std::optional<freesurface::FreeSurfaceGrid> grid_;
   std::optional<frequency::RankineSolver> solver_;
   double omega_ = -1.0;
@@ -287,40 +295,17 @@ std::string steady_refusal(const RankineSetup& s, double speed) {
   return resistance::sawtooth_mode_cause(s.grid->mesh(), speed, s.g());
 }
 
-// The steady wave resistance of a speed: the Neumann-Kelvin problem, one more solve with the
-// speed's solver, or with a Neumann-Kelvin solver of its own under the double-body linearization
-// (whose steady problem is not implemented). A singular system (the shifted collocation's sawtooth
-// mode on a coarse grid at a low speed, say) is recorded, not thrown, so that the speed's
-// coefficients, which do not need it, are kept.
-RankineUnitResult steady_unit(const RankineSetup& s, const frequency::RankineSolver& solver) {
+// The steady wave resistance of a speed with its Neumann-Kelvin solver. A singular system is
+// recorded, not thrown, so that the speed's coefficients, which do not need it, are kept.
+RankineUnitResult steady_unit(const frequency::RankineSolver& solver) {
   RankineUnitResult out;
-  out.steady_failure = steady_refusal(s, solver.speed());
-  if (out.steady_failure.empty()) try {
+  try {
     out.steady = solver.steady_forces();
     out.result.timings = out.steady->timings;
     out.result.linear_solves[0] = out.steady->report;
   } catch (const ConvergenceError& e) {
     out.steady_failure = e.what();
   }
-  out.fs_panels = s.grid->n_panels();
-  out.compressed = solver.linear_solver() == frequency::LinearSolverKind::compressed;
-  out.influence_bytes = solver.influence_bytes();
-  return out;
-}
-
-RankineUnitResult double_body_steady_unit(const RankineSetup& s, const RestoringAtSpeed& sp, const SpeedCondition& condition,
-                                          std::ostream& log) {
-  RankineUnitResult refused;
-  refused.steady_failure = steady_refusal(s, sp.speed);
-  if (!refused.steady_failure.empty()) return refused;
-  const frequency::RankineSolver nk(s.p.hull.mesh, *s.grid, frequency::neumann_kelvin_samples(s.p.hull.mesh, *s.grid, sp.speed),
-                                    s.c.environment, frequency::Vec3::Zero(), frequency::ForceForm::pressure,
-                                    condition.condition, frequency::HullCollocation::centroid,
-                                    linear_solver_options(s.c.solver));
-  log << "seakeep: rankine: Fr " << sp.froude << ": the steady problem's Neumann-Kelvin solver built in "
-      << nk.build_seconds() << " s\n";
-  RankineUnitResult out = steady_unit(s, nk);
-  out.build_seconds = nk.build_seconds();
   return out;
 }
 
@@ -345,7 +330,7 @@ std::vector<SteadyResistanceRow> steady_rows(const RankineSetup& s, const std::v
     }
     SteadyResistanceRow row{sp.froude, sp.speed, *r.steady, std::nullopt};
     if (s.p.hull.form) row.michell = resistance::MichellIntegral(*s.p.hull.form, sp.speed, s.g()).resistance(rho).resistance;
-    const auto cw = [&](double x) { return x / (0.5 * rho * sp.speed * sp.speed * area); };
+    const auto cw = [&](double x) { return resistance::resistance_coefficient(x, rho, sp.speed, area); };
     const double complete = row.forces.resistance_parts.complete();
     log << "seakeep: rankine: Fr " << sp.froude << ": steady wave resistance R_w = " << row.forces.wave_resistance
         << " N (cw = " << cw(row.forces.wave_resistance) << "), with the exact Bernoulli pressure " << complete
@@ -714,15 +699,19 @@ SolverStage run_rankine(const Case& c, const PreparedHull& p, const std::vector<
       [&](std::size_t i) {
         const RankineUnit& u = units[i];
         const RestoringAtSpeed& sp = speeds[u.speed];
-        if (u.kind == RankineUnitKind::steady && setup.double_body != nullptr) {
-          solvers.reset();  // the speed's last unit: free the double body's blocks before building its own
-          return to_payload(double_body_steady_unit(setup, sp, conditions[u.speed], log));
+        if (u.kind == RankineUnitKind::steady) {
+          RankineUnitResult refused;  // checked before any solver is built for it
+          refused.steady_failure = steady_refusal(setup, sp.speed);
+          if (!refused.steady_failure.empty()) return to_payload(refused);
         }
+        // Under the double-body linearization the steady unit (its speed's last) gets a
+        // Neumann-Kelvin solver of its own, built after the speed's is freed.
+        const bool own_solver = u.kind == RankineUnitKind::steady && setup.double_body != nullptr;
         double built = 0.0;
-        if (!solvers || solvers_speed != u.speed) {  // (a build that threw is tried again by the next unit)
+        if (!solvers || solvers_speed != u.speed || own_solver) {  // (a build that threw is tried again by the next unit)
           solvers.reset();
-          solvers = std::make_unique<SpeedSolvers>(setup, sp, conditions[u.speed], log);
-          solvers_speed = u.speed;
+          solvers = std::make_unique<SpeedSolvers>(setup, sp, conditions[u.speed], log, own_solver);
+          solvers_speed = own_solver ? speeds.size() : u.speed;
         } else {
           built = solvers->build_seconds;
         }
@@ -730,7 +719,7 @@ SolverStage run_rankine(const Case& c, const PreparedHull& p, const std::vector<
         if (u.kind == RankineUnitKind::pattern) {
           r = wave_pattern(setup, *solvers, sp, u.omega_nd);
         } else if (u.kind == RankineUnitKind::steady) {
-          r = steady_unit(setup, solvers->at(u.omega));
+          r = steady_unit(solvers->at(u.omega));
         } else {
           r.result = solvers->at(u.omega).solve(u.omega, u.waves);
           r.result.omega = u.omega;

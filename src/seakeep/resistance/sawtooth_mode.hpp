@@ -51,7 +51,8 @@ struct SawtoothMargin {
 };
 
 /// The panel of `grid` with the least U^2 / (g a) over F*(a / b). Tabulates F* on first use
-/// (27 lattice sums), so it is meant for diagnosing a singular system, not for every solve.
+/// (27 lattice sums), so it is meant for diagnosing a singular system, or for one check before a
+/// steady solve (the command line's steady unit), not for every frequency.
 /// @throws InputError for U or g not > 0.
 [[nodiscard]] SawtoothMargin worst_sawtooth_margin(const freesurface::FreeSurfaceGrid& grid, double speed, double g);
 /// The same on the panels of a FreeSurfaceGrid (FreeSurfaceGrid::mesh(), its corner order), for
